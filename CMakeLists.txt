@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(vcrf VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VCRF_BUILD_TESTS "Build the vcrf tests" ON)
+option(VCRF_WARNINGS_AS_ERRORS "Treat warnings as errors (top-level builds only)" ON)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(VCRF_TOP_LEVEL ON)
+else()
+  set(VCRF_TOP_LEVEL OFF)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(vcrf_warnings INTERFACE)
+target_compile_options(vcrf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  # GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O3 (GCC bug 105651).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(VCRF_TOP_LEVEL AND VCRF_WARNINGS_AS_ERRORS)
+  target_compile_options(vcrf_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(VCRF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+// The vcrf subcommands; each returns the process exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace vcrf::cli {
+
+int run_plan(const std::vector<std::string>& args);
+int run_verify(const std::vector<std::string>& args);
+
+}  // namespace vcrf::cli

@@ -1,0 +1,45 @@
+// vcrf: two-contact positioning of a toroidal cutter for 5-axis machining (VCRF method).
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "vcrf/error.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(vcrf - two-contact tool positioning for 5-axis machining (vertical and circular ray firing)
+
+Usage:
+  vcrf plan   [options]   plan a toolpath on a surface (default: the paper's convex surface)
+  vcrf verify [options]   check a toolpath against a surface and cutter, independently of the planner
+  vcrf --help | vcrf COMMAND --help
+
+Exit codes: 0 success, 1 verification failed, 2 bad input.)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace vcrf::cli;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage << "\n";
+    return args.empty() ? kExitBadInput : kExitOk;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "plan") return run_plan(args);
+    if (command == "verify") return run_verify(args);
+    std::cerr << "vcrf: unknown command '" << command << "' (try vcrf --help)\n";
+    return kExitBadInput;
+  } catch (const vcrf::InputError& e) {
+    std::cerr << "vcrf " << command << ": error: " << e.what() << "\n";
+  } catch (const boost::program_options::error& e) {
+    std::cerr << "vcrf " << command << ": error: " << e.what() << " (try vcrf " << command << " --help)\n";
+  } catch (const std::exception& e) {
+    std::cerr << "vcrf " << command << ": error: " << e.what() << "\n";
+  }
+  return kExitBadInput;
+}

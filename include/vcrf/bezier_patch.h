@@ -1,0 +1,46 @@
+// Tensor-product Bézier patch of any degrees: points, first and second derivatives, normals.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "vcrf/geometry.h"
+
+namespace vcrf {
+
+/// S(u, v) = sum_i sum_j P_ij B_i^m(u) B_j^n(v), 0 <= u, v <= 1, with an (m+1) x (n+1) control net.
+/// Row i of the net runs along u, column j along v.
+class BezierPatch {
+ public:
+  /// Value and derivatives of S at one parameter.
+  struct Jet {
+    Vec3 p, su, sv, suu, suv, svv;
+  };
+
+  /// @throw InputError if the net is not rectangular, smaller than 2 x 2, or holds a non-finite value.
+  explicit BezierPatch(std::vector<std::vector<Vec3>> net);
+
+  [[nodiscard]] int degree_u() const { return rows_ - 1; }
+  [[nodiscard]] int degree_v() const { return cols_ - 1; }
+  [[nodiscard]] const Vec3& control_point(int i, int j) const { return net_[i * cols_ + j]; }
+
+  [[nodiscard]] Vec3 point(double u, double v) const;
+  [[nodiscard]] Jet jet(double u, double v) const;
+  /// Unit normal su x sv, turned so that its z component is not negative (the side the tool comes from).
+  [[nodiscard]] Vec3 normal(double u, double v) const;
+  /// Box of the control net, which contains the patch (convex hull property).
+  [[nodiscard]] Box3 control_box() const;
+
+ private:
+  int rows_ = 0, cols_ = 0;
+  std::vector<Vec3> net_;  // row-major, rows_ x cols_
+};
+
+/// The paper's Table 1 surfaces, P_ij = (50 i, 50 j, z_ij): "convex", "concave" or "saddle".
+/// @throw InputError for any other name.
+[[nodiscard]] BezierPatch paper_surface(std::string_view name);
+
+/// Names accepted by paper_surface().
+[[nodiscard]] const std::vector<std::string_view>& paper_surface_names();
+
+}  // namespace vcrf

@@ -1,0 +1,17 @@
+// Exceptions thrown at vcrf's boundaries (file readers, option checks). Expected geometric outcomes,
+// such as "no second contact", are values in the result structs, never exceptions.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace vcrf {
+
+/// Bad user input: a malformed file, an impossible tool, an empty footprint. The message names the
+/// problem and, where there is one, the file and the place in it.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace vcrf

@@ -1,0 +1,56 @@
+// What the planner needs from a part surface, written down once. Parametric patches are one model of
+// this contract; meshes are the next.
+#pragma once
+
+#include <functional>
+#include <optional>
+
+#include "vcrf/geometry.h"
+#include "vcrf/sample_set.h"
+
+namespace vcrf {
+
+/// A point on the exact surface and where it came from.
+struct SurfacePoint {
+  Vec3 p{0, 0, 0};
+  Vec2 param{0, 0};
+  bool on_boundary = false;  ///< on the edge of the surface's domain
+};
+
+/// The 2-D parameter domain of a surface and the size of one cell of its sample grid.
+struct ParamDomain {
+  Vec2 lo{0, 0}, hi{1, 1};
+  Vec2 cell{0.01, 0.01};  ///< parameter step between neighbouring samples, per coordinate
+  double cell_mm = 1;     ///< the largest distance on the surface that one cell step moves
+};
+
+/// Second-order shape of a smooth surface at a point: the derivatives of its parametrisation.
+struct LocalShape {
+  Vec3 normal, su, sv, suu, suv, svv;
+
+  /// Second fundamental form II(w1, w2) for tangent vectors w1, w2 (3-D), measured along `up`
+  /// (II > 0: the surface bends towards `up`).
+  [[nodiscard]] double second_form(const Vec3& w1, const Vec3& w2, const Vec3& up) const;
+};
+
+/// Cost of a surface point for a local search; +infinity marks points that are not admissible.
+using PointCost = std::function<double(const Vec3&)>;
+
+/// The contract: samples to fire rays from, and the exact surface behind them, parametrised over a
+/// 2-D domain so that the planner can refine around any sample.
+class PartSurface {
+ public:
+  virtual ~PartSurface() = default;
+
+  [[nodiscard]] virtual const SampleSet& samples() const = 0;
+  [[nodiscard]] virtual Box3 bounds() const = 0;
+  [[nodiscard]] virtual ParamDomain domain() const = 0;
+
+  /// Point at a parameter inside the domain (samples().params[k] gives samples().points[k]).
+  [[nodiscard]] virtual Vec3 point(const Vec2& param) const = 0;
+
+  /// Shape at a parameter, where the surface is smooth there.
+  [[nodiscard]] virtual std::optional<LocalShape> local_shape(const Vec2& param) const = 0;
+};
+
+}  // namespace vcrf

@@ -1,0 +1,65 @@
+// VCRF positioning: for each footprint point, vertical rays give the drop and the first contact P,
+// circular rays about the pseudo-insert axis through P give the tilt and the second contact Q.
+// Method and conventions: docs/method.md.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "vcrf/cutter.h"
+#include "vcrf/footprint.h"
+#include "vcrf/part_surface.h"
+#include "vcrf/toolpath.h"
+
+namespace vcrf {
+
+/// Which sense of rotation about the pseudo-insert axis to use when both find a contact.
+enum class TiltSense {
+  Smaller,   ///< the one with the smaller |beta| (default)
+  Positive,  ///< only beta > 0: lowers the side of the tool opposite P
+  Negative,  ///< only beta < 0
+};
+
+struct PlanOptions {
+  double drop_tolerance_mm = 1e-4;   ///< accuracy asked of the tip height
+  double tilt_tolerance_deg = 1e-3;  ///< accuracy asked of the tilt
+  double max_tilt_deg = 60;          ///< circular rays that need a larger turn are not contacts
+  TiltSense sense = TiltSense::Smaller;
+  double lift_clearance_mm = 10;     ///< lift positions hold the tip this far above the dropped height
+  int starts_per_search = 4;         ///< distinct coarse minima refined in each search
+};
+
+/// One cut position and how it was reached.
+struct PositionReport {
+  ToolPosition position;
+  int drop_samples = 0;          ///< samples that fired vertical rays
+  int circular_samples = 0;      ///< samples that fired circular rays
+  int evaluations = 0;           ///< closed-form evaluations spent refining
+  double limit_positive_deg = 0; ///< tilt limit set by P itself, each sense (inf if none)
+  double limit_negative_deg = 0;
+  double curvature_limit_positive_deg = 0;  ///< the part of it from the curvature at P (inf if not smooth there)
+  double curvature_limit_negative_deg = 0;
+};
+
+/// Builds the shadow index once, then answers many positions from it.
+class Planner {
+ public:
+  /// @throw InputError if the cutter or options are invalid.
+  Planner(const PartSurface& surface, const Cutter& cutter, const PlanOptions& options = {});
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  /// Plans one position at footprint point `xy`.
+  [[nodiscard]] PositionReport plan_position(const Vec2& xy, PositionKind kind = PositionKind::Cut) const;
+
+  /// Plans every footprint point in order. @throw InputError if the footprint is empty or entirely off
+  /// the surface.
+  [[nodiscard]] Toolpath plan(const std::vector<FootprintPoint>& footprint) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vcrf

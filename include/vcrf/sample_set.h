@@ -1,0 +1,25 @@
+// The one sample abstraction: points with normals and where they came from. Every surface source
+// (evaluated parametric patches now, triangle meshes next) becomes a SampleSet that the planner fires
+// rays from.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "vcrf/geometry.h"
+
+namespace vcrf {
+
+struct SampleSet {
+  std::vector<Vec3> points;
+  std::vector<Vec3> normals;  ///< unit, on the side the tool comes from (z >= 0)
+  std::vector<Vec2> params;   ///< where each sample came from: (u, v) on a patch
+  /// Triangles over the samples (indices into points): the cells of a patch grid, two per cell.
+  /// The shadow index is built over them, so a sample set of a mesh can use the mesh's own faces.
+  std::vector<std::array<int, 3>> triangles;
+  double spacing_mm = 0;  ///< typical distance between neighbouring samples
+
+  [[nodiscard]] int size() const { return static_cast<int>(points.size()); }
+};
+
+}  // namespace vcrf

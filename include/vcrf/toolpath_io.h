@@ -1,0 +1,30 @@
+// Reading and writing toolpaths as CSV and JSON (formats in docs/file-formats.md).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "vcrf/toolpath.h"
+
+namespace vcrf {
+
+enum class ToolpathFormat { Csv, Json };
+
+/// The exact CSV header line (without newline).
+[[nodiscard]] const std::string& toolpath_csv_header();
+
+[[nodiscard]] std::string toolpath_to_csv(const Toolpath& path);
+[[nodiscard]] std::string toolpath_to_json(const Toolpath& path);
+
+/// Writes atomically: a temporary file beside `file`, renamed over it once complete.
+/// @throw InputError if the file cannot be written.
+void write_toolpath(const Toolpath& path, const std::filesystem::path& file, ToolpathFormat format);
+
+/// Reads CSV or JSON (chosen by content: JSON starts with '{').
+/// @throw InputError naming the file and line/field on any malformed content.
+[[nodiscard]] Toolpath read_toolpath(const std::filesystem::path& file);
+
+/// Parses a format name ("csv", "json"). @throw InputError otherwise.
+[[nodiscard]] ToolpathFormat toolpath_format_from_string(const std::string& name);
+
+}  // namespace vcrf

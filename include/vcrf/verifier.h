@@ -1,0 +1,65 @@
+// Independent gouge verifier: checks a finished toolpath against the surface with its own sampling and
+// its own exact point-in-cutter depth, sharing no code with the planner's rays.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "vcrf/bezier_patch.h"
+#include "vcrf/cutter.h"
+#include "vcrf/geometry.h"
+#include "vcrf/toolpath.h"
+
+namespace vcrf {
+
+struct VerifyOptions {
+  double tolerance_mm = 1e-3;      ///< a position gouges if penetration > tolerance; contacts must be within it
+  double sample_spacing_mm = 0.2;  ///< dense sampling spacing on the surface around each position
+};
+
+/// The verdict on one cut position.
+struct PositionCheck {
+  int position = 0;  ///< index into Toolpath::positions
+  int pass = 0;      ///< ToolPosition::pass, copied for the report
+  int index = 0;     ///< ToolPosition::index, copied for the report
+  /// Deepest point of the surface inside the cutter, after refinement; negative = clearance everywhere
+  /// in reach; -infinity when no surface lies within reach of the tool (Ro + Ri from C).
+  double max_penetration_mm = -std::numeric_limits<double>::infinity();
+  Vec3 worst_point{0, 0, 0};                 ///< surface point of max penetration
+  double p1_surface_mm = 0, p1_tool_mm = 0;  ///< distance of p1 to the surface / to the tool surface (0 if absent)
+  double p2_surface_mm = 0, p2_tool_mm = 0;  ///< same for p2
+  bool has_p1 = false, has_p2 = false;
+  bool gouge = false;        ///< max_penetration_mm > tolerance
+  bool contact_off = false;  ///< some given contact is farther than tolerance from the surface or the tool
+};
+
+struct VerifyReport {
+  int positions = 0;      ///< all positions, lifts included
+  int cut_positions = 0;  ///< positions of kind Cut (lifts are skipped)
+  int checked = 0;        ///< cut positions with some surface within reach of the tool
+  int with_p1 = 0, with_p2 = 0;
+  int gouging = 0, contacts_off = 0;
+  double worst_gouge_mm = -std::numeric_limits<double>::infinity();
+  int worst_gouge_position = -1;  ///< index into Toolpath::positions, -1 if nothing was checked
+  Vec3 worst_gouge_point{0, 0, 0};
+  double worst_contact_error_mm = 0;  ///< largest distance of a given contact to the surface or the tool
+  int worst_contact_position = -1;
+  int grid_u = 0, grid_v = 0;  ///< the sample grid used: grid_u x grid_v parameter samples
+  bool passed = true;          ///< no gouge and no contact off
+  std::vector<PositionCheck> checks;  ///< one per cut position, in toolpath order
+};
+
+/// Checks every cut position of `path`: the deepest surface point inside the cutter (dense samples
+/// around the tool, then a local search on the patch) and how far the given contacts p1, p2 lie from
+/// the surface and from the tool.
+/// @throw InputError for an invalid cutter or options, or a position whose axis is not unit or whose
+/// values are not finite.
+[[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
+                                           const VerifyOptions& options = {});
+
+/// One screen of text: the verdict, the counts, the worst gouge and the worst contact with their
+/// pass/index, and the first few failing positions.
+[[nodiscard]] std::string format_verify_report(const VerifyReport& report, const VerifyOptions& options);
+
+}  // namespace vcrf

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs everything vcrf needs to build and test on a fresh Debian 12 machine (run as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update
+apt-get install -y --no-install-recommends \
+  build-essential cmake ninja-build pkg-config \
+  libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
+  libboost-dev libboost-program-options-dev \
+  nlohmann-json3-dev \
+  libgtest-dev libgmock-dev

@@ -1,0 +1,28 @@
+# The vcrf library. Public headers live in include/vcrf; everything here, CGAL above all, is private.
+add_library(vcrf_core
+  surface/bezier_patch.cpp
+  surface/patch_surface.cpp
+  sampling/shadow_index.cpp
+  tool/cutter.cpp
+  rays/circular_ray.cpp
+  planner/pattern_search.cpp
+  planner/surface_search.cpp
+  planner/local_tilt_limit.cpp
+  planner/planner.cpp
+  planner/footprint.cpp
+  verify/penetration.cpp
+  verify/verifier.cpp
+  io/atomic_file.cpp
+  io/surface_io.cpp
+  io/toolpath_io.cpp
+)
+add_library(vcrf::core ALIAS vcrf_core)
+target_include_directories(vcrf_core
+  PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>
+  PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vcrf_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json vcrf_warnings)

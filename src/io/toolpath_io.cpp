@@ -1,0 +1,232 @@
+#include "vcrf/toolpath_io.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "io/atomic_file.h"
+#include "vcrf/error.h"
+
+namespace vcrf {
+namespace {
+
+constexpr int kCsvFields = 19;
+
+std::string number(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != '\r') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+double parse_double(const std::string& s, const std::string& where) {
+  double x = 0;
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  auto [ptr, ec] = std::from_chars(first, last, x);
+  if (ec != std::errc() || ptr != last || !std::isfinite(x))
+    throw InputError(where + ": '" + s + "' is not a finite number");
+  return x;
+}
+
+int parse_int(const std::string& s, const std::string& where) {
+  int x = 0;
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (ec != std::errc() || ptr != s.data() + s.size()) throw InputError(where + ": '" + s + "' is not an integer");
+  return x;
+}
+
+ContactStatus status_from_string(const std::string& s, const std::string& where) {
+  for (ContactStatus st : {ContactStatus::TwoContacts, ContactStatus::LimitedAtP, ContactStatus::SingleContact,
+                           ContactStatus::FlatContact, ContactStatus::NoSurface, ContactStatus::Lift})
+    if (to_string(st) == s) return st;
+  throw InputError(where + ": unknown status '" + s + "'");
+}
+
+Toolpath parse_csv(const std::string& text, const std::string& origin) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(origin + ": empty toolpath file");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != toolpath_csv_header())
+    throw InputError(origin + ": line 1 is not the vcrf toolpath header '" + toolpath_csv_header() + "'");
+  Toolpath path;
+  int lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line == "\r") continue;
+    const std::string where = origin + ":" + std::to_string(lineno);
+    auto f = split_csv_line(line);
+    if (static_cast<int>(f.size()) != kCsvFields)
+      throw InputError(where + ": expected " + std::to_string(kCsvFields) + " fields, found " + std::to_string(f.size()));
+    ToolPosition p;
+    p.pass = parse_int(f[0], where + " pass");
+    p.index = parse_int(f[1], where + " index");
+    if (f[2] == "cut") p.kind = PositionKind::Cut;
+    else if (f[2] == "lift") p.kind = PositionKind::Lift;
+    else throw InputError(where + ": kind must be 'cut' or 'lift', found '" + f[2] + "'");
+    auto d = [&](int k) { return parse_double(f[k], where + " field " + std::to_string(k + 1)); };
+    p.footprint = Vec2(d(3), d(4));
+    p.tip = Vec3(d(5), d(6), d(7));
+    p.axis = Vec3(d(8), d(9), d(10));
+    if (std::abs(p.axis.norm() - 1) > 1e-6) throw InputError(where + ": the axis is not a unit vector");
+    p.drop_z = d(11);
+    p.tilt_deg = d(12);
+    auto point = [&](int k) -> std::optional<Vec3> {
+      const bool empty = f[k].empty() && f[k + 1].empty() && f[k + 2].empty();
+      if (empty) return std::nullopt;
+      return Vec3(d(k), d(k + 1), d(k + 2));
+    };
+    p.p1 = point(13);
+    p.p2 = point(16);
+    if (p.kind == PositionKind::Lift) p.status = ContactStatus::Lift;
+    else if (p.p2) p.status = ContactStatus::TwoContacts;
+    else if (!p.p1) p.status = ContactStatus::NoSurface;
+    else p.status = ContactStatus::SingleContact;
+    path.positions.push_back(p);
+  }
+  return path;
+}
+
+nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+Toolpath parse_json(const std::string& text, const std::string& origin) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(origin + ": malformed JSON: " + e.what());
+  }
+  Toolpath path;
+  try {
+    for (const auto& j : doc.at("positions")) {
+      ToolPosition p;
+      p.pass = j.at("pass").get<int>();
+      p.index = j.at("index").get<int>();
+      const std::string kind = j.at("kind").get<std::string>();
+      if (kind != "cut" && kind != "lift") throw InputError(origin + ": kind must be 'cut' or 'lift'");
+      p.kind = kind == "cut" ? PositionKind::Cut : PositionKind::Lift;
+      auto v3 = [&](const char* key) {
+        const auto& a = j.at(key);
+        Vec3 v(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
+        if (!v.allFinite()) throw InputError(origin + ": field '" + key + "' is not finite");
+        return v;
+      };
+      const auto& fp = j.at("footprint");
+      p.footprint = Vec2(fp.at(0).get<double>(), fp.at(1).get<double>());
+      p.tip = v3("tip");
+      p.axis = v3("axis");
+      if (std::abs(p.axis.norm() - 1) > 1e-6) throw InputError(origin + ": an axis is not a unit vector");
+      p.drop_z = j.at("drop_z").get<double>();
+      p.tilt_deg = j.at("tilt_deg").get<double>();
+      if (j.contains("p1") && !j["p1"].is_null()) p.p1 = v3("p1");
+      if (j.contains("p2") && !j["p2"].is_null()) p.p2 = v3("p2");
+      p.status = status_from_string(j.at("status").get<std::string>(), origin);
+      path.positions.push_back(p);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(origin + ": not a vcrf toolpath: " + e.what());
+  }
+  return path;
+}
+
+}  // namespace
+
+std::string_view to_string(ContactStatus status) {
+  switch (status) {
+    case ContactStatus::TwoContacts: return "two-contacts";
+    case ContactStatus::LimitedAtP: return "limited-at-p";
+    case ContactStatus::SingleContact: return "single-contact";
+    case ContactStatus::FlatContact: return "flat-contact";
+    case ContactStatus::NoSurface: return "no-surface";
+    case ContactStatus::Lift: return "lift";
+  }
+  return "?";
+}
+
+const std::string& toolpath_csv_header() {
+  static const std::string header =
+      "pass,index,kind,fx,fy,tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,drop_z,tilt_deg,p1_x,p1_y,p1_z,p2_x,p2_y,p2_z";
+  return header;
+}
+
+std::string toolpath_to_csv(const Toolpath& path) {
+  std::string out = toolpath_csv_header() + "\n";
+  auto point = [&](const std::optional<Vec3>& p) {
+    if (!p) return std::string(",,");
+    return number(p->x()) + "," + number(p->y()) + "," + number(p->z());
+  };
+  for (const ToolPosition& p : path.positions) {
+    out += std::to_string(p.pass) + "," + std::to_string(p.index) + "," + (p.kind == PositionKind::Cut ? "cut" : "lift");
+    for (double x : {p.footprint.x(), p.footprint.y(), p.tip.x(), p.tip.y(), p.tip.z(), p.axis.x(), p.axis.y(),
+                     p.axis.z(), p.drop_z, p.tilt_deg})
+      out += "," + number(x);
+    out += "," + point(p.p1) + "," + point(p.p2) + "\n";
+  }
+  return out;
+}
+
+std::string toolpath_to_json(const Toolpath& path) {
+  nlohmann::json positions = nlohmann::json::array();
+  for (const ToolPosition& p : path.positions) {
+    nlohmann::json j;
+    j["pass"] = p.pass;
+    j["index"] = p.index;
+    j["kind"] = p.kind == PositionKind::Cut ? "cut" : "lift";
+    j["status"] = std::string(to_string(p.status));
+    j["footprint"] = {p.footprint.x(), p.footprint.y()};
+    j["tip"] = vec_json(p.tip);
+    j["axis"] = vec_json(p.axis);
+    j["drop_z"] = p.drop_z;
+    j["tilt_deg"] = p.tilt_deg;
+    j["p1"] = p.p1 ? vec_json(*p.p1) : nlohmann::json(nullptr);
+    j["p2"] = p.p2 ? vec_json(*p.p2) : nlohmann::json(nullptr);
+    positions.push_back(std::move(j));
+  }
+  nlohmann::json doc;
+  doc["format"] = "vcrf-toolpath";
+  doc["version"] = 1;
+  doc["units"] = {{"length", "mm"}, {"angle", "deg"}};
+  doc["positions"] = std::move(positions);
+  return doc.dump(1) + "\n";  // nlohmann writes doubles with round-trip (17 significant digit) precision
+}
+
+void write_toolpath(const Toolpath& path, const std::filesystem::path& file, ToolpathFormat format) {
+  write_file_atomically(file, format == ToolpathFormat::Csv ? toolpath_to_csv(path) : toolpath_to_json(path));
+}
+
+Toolpath read_toolpath(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read toolpath file '" + file.string() + "'");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) throw InputError(file.string() + ": empty toolpath file");
+  return text[first] == '{' ? parse_json(text, file.string()) : parse_csv(text, file.string());
+}
+
+ToolpathFormat toolpath_format_from_string(const std::string& name) {
+  if (name == "csv") return ToolpathFormat::Csv;
+  if (name == "json") return ToolpathFormat::Json;
+  throw InputError("unknown toolpath format '" + name + "' (known: csv, json)");
+}
+
+}  // namespace vcrf

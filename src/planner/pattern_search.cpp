@@ -1,0 +1,142 @@
+#include "planner/pattern_search.h"
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+
+namespace vcrf {
+namespace {
+
+constexpr int kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+constexpr double kNewtonFromFraction = 1e-3;  // compass steps this small have found the basin
+constexpr int kMaxNewtonSteps = 30;
+constexpr double kDifferenceFraction = 1e-4;  // finite-difference spacing, as a fraction of the first step
+
+struct Search {
+  const std::function<double(const Vec2&)>& f;
+  const LocalSearchOptions& opt;
+  LocalSearchResult r;
+  std::array<double, kStallMoves> recent{};  // values after the last accepted moves (ring)
+  int moves = 0;
+  bool settled = false;  // stalled on a flat valley: nothing left worth gaining
+
+  /// True once the last kStallMoves moves gained less than the value tolerance together.
+  bool stalled() const {
+    return opt.value_tolerance > 0 && moves >= kStallMoves && recent[moves % kStallMoves] - r.value < opt.value_tolerance;
+  }
+
+  double eval(const Vec2& x) {
+    ++r.evaluations;
+    return f(x);
+  }
+  Vec2 clamp(const Vec2& x) const { return x.cwiseMax(opt.lo).cwiseMin(opt.hi); }
+  bool accept(const Vec2& x, double v) {
+    recent[moves++ % kStallMoves] = r.value;
+    r.x = x;
+    r.value = v;
+    if (opt.abort_at && opt.abort_at(x)) r.aborted = true;
+    return r.aborted;
+  }
+
+  /// Compass search from the current point down to `fraction` of the first step. Returns the final
+  /// fraction, or a negative number if aborted.
+  double compass(double fraction, double stop) {
+    int successes = 0;
+    while (fraction > stop) {
+      Vec2 best_x = r.x;
+      double best_v = r.value;
+      for (const auto& d : kDirections) {
+        const Vec2 x = clamp(r.x + Vec2(d[0] * opt.step.x(), d[1] * opt.step.y()) * fraction);
+        if (x == r.x) continue;
+        const double v = eval(x);
+        if (v < best_v) best_v = v, best_x = x;
+      }
+      if (best_v < r.value) {
+        const Vec2 move = best_x - r.x;
+        if (accept(best_x, best_v)) return -1;
+        // Pattern move (Hooke and Jeeves): carry on along the move, doubling, while it keeps paying;
+        // this follows valleys that no compass direction lies along.
+        for (double t = 1; t < 1e6; t *= 2) {
+          const Vec2 y = clamp(r.x + t * move);
+          const double v = y == r.x ? r.value : eval(y);
+          if (!(v < r.value)) break;
+          if (accept(y, v)) return -1;
+        }
+        if (stalled()) {
+          settled = true;
+          return stop;
+        }
+        if (++successes >= 2 && fraction < 1) fraction *= 2, successes = 0;
+      } else {
+        fraction *= 0.5;
+        successes = 0;
+      }
+    }
+    return fraction;
+  }
+
+  /// Newton steps with central differences at spacing h (per coordinate). Returns true if it
+  /// converged to steps below `stop`, false if it gave up (the compass search then carries on).
+  bool newton(const Vec2& h, const Vec2& stop) {
+    for (int it = 0; it < kMaxNewtonSteps; ++it) {
+      const Vec2 x = r.x;
+      // Optima on the box's edge are the compass search's business.
+      if (((x - opt.lo).array() < h.array()).any() || ((opt.hi - x).array() < h.array()).any()) return false;
+      const double f0 = r.value;
+      const double fxp = eval(x + Vec2(h.x(), 0)), fxm = eval(x - Vec2(h.x(), 0));
+      const double fyp = eval(x + Vec2(0, h.y())), fym = eval(x - Vec2(0, h.y()));
+      const double fpp = eval(x + h), fmm = eval(x - h);
+      if (!std::isfinite(fxp + fxm + fyp + fym + fpp + fmm)) return false;
+      const Vec2 g((fxp - fxm) / (2 * h.x()), (fyp - fym) / (2 * h.y()));
+      Eigen::Matrix2d H;
+      H(0, 0) = (fxp - 2 * f0 + fxm) / (h.x() * h.x());
+      H(1, 1) = (fyp - 2 * f0 + fym) / (h.y() * h.y());
+      // f(x + h) = f0 + g.h + (Hxx hx^2 + 2 Hxy hx hy + Hyy hy^2) / 2, and likewise for x - h.
+      H(0, 1) = H(1, 0) = ((fpp + fmm - 2 * f0) / 2 - (H(0, 0) * h.x() * h.x() + H(1, 1) * h.y() * h.y()) / 2) /
+                          (h.x() * h.y());
+      if (!(H(0, 0) > 0) || !(H.determinant() > 0)) return false;  // not locally convex
+      const Vec2 step = -H.ldlt().solve(g);
+      double t = 1;
+      bool improved = false;
+      for (int k = 0; k < 4 && !improved; ++k, t *= 0.5) {
+        const Vec2 y = clamp(x + t * step);
+        const double v = eval(y);
+        if (v < r.value) {
+          const double gain = r.value - v;
+          if (accept(y, v) || gain < opt.value_tolerance) return true;
+          improved = true;
+        }
+      }
+      if (!improved) return false;
+      if ((t * step).cwiseAbs().cwiseQuotient(stop).maxCoeff() < 2) return true;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+LocalSearchResult local_minimize(const std::function<double(const Vec2&)>& f, const Vec2& start,
+                                 const LocalSearchOptions& opt) {
+  Search s{f, opt, {}};
+  s.r.x = start;
+  s.r.value = s.eval(start);
+  if (opt.abort_at && opt.abort_at(start)) {
+    s.r.aborted = true;
+    return s.r;
+  }
+  const double handover = std::max(kNewtonFromFraction, opt.stop_fraction);
+  double fraction = s.compass(1.0, handover);
+  if (fraction < 0 || s.settled) return s.r;
+  const Vec2 stop = opt.step * opt.stop_fraction;
+  // Finite-difference spacing: a Hessian from differences at spacing h carries round-off of about
+  // eps |f| / h^2, so h stays near eps^(1/4) of a step; the optimum of the local quadratic found with it
+  // is still exact to O(h^2 f''') in position, far below any stop asked.
+  const Vec2 h = opt.step * kDifferenceFraction;
+  if (fraction > opt.stop_fraction && s.newton(h, stop)) return s.r;
+  if (s.r.aborted) return s.r;
+  fraction = s.compass(std::min(fraction * 4, 1.0), opt.stop_fraction);
+  return s.r;
+}
+
+}  // namespace vcrf

@@ -1,0 +1,44 @@
+// Derivative-free local minimisation in a 2-D box: a compass search that finds the basin, then
+// Newton steps on finite differences that converge quadratically where the cost is smooth.
+#pragma once
+
+#include <functional>
+
+#include "vcrf/geometry.h"
+
+namespace vcrf {
+
+struct LocalSearchResult {
+  Vec2 x{0, 0};
+  double value = 0;
+  int evaluations = 0;
+  bool aborted = false;  ///< stopped because `abort_at` said so
+};
+
+/// Accepted moves over which the value_tolerance is judged.
+inline constexpr int kStallMoves = 16;
+
+struct LocalSearchOptions {
+  Vec2 lo{0, 0}, hi{1, 1};  ///< the box searched
+  Vec2 step{0.01, 0.01};    ///< first compass step per coordinate
+  double stop_fraction = 1e-6;  ///< stop once steps are below this fraction of `step`
+  /// Also stop once the last kStallMoves accepted moves together lowered f by less than this: on the
+  /// flat, curved valleys of near-conforming contacts a compass search would crawl for ever while
+  /// gaining nothing that matters. 0 disables it.
+  double value_tolerance = 0;
+  /// Optional: checked at every accepted point; a true answer ends the search there.
+  std::function<bool(const Vec2&)> abort_at;
+};
+
+/// Minimises f from `start`. The result is never worse than f(start).
+///
+/// Compass search: each round tries the 8 neighbours at the current step, moves to the best
+/// improvement and on along that move while it pays (doubling the step after two successes in a row),
+/// or halves the step. Once the step is
+/// a thousandth of the first one, Newton steps with a central-difference gradient and Hessian take
+/// over, each kept only if it lowers f; where they fail (non-smooth or non-convex f) the compass search
+/// resumes. Infinite values mark inadmissible points.
+[[nodiscard]] LocalSearchResult local_minimize(const std::function<double(const Vec2&)>& f, const Vec2& start,
+                                               const LocalSearchOptions& options);
+
+}  // namespace vcrf

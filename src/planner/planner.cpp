@@ -1,0 +1,306 @@
+#include "vcrf/planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "planner/local_tilt_limit.h"
+#include "planner/surface_search.h"
+#include "rays/circular_ray.h"
+#include "rays/vertical_ray.h"
+#include "sampling/shadow_index.h"
+#include "vcrf/error.h"
+
+namespace vcrf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDeg = std::numbers::pi / 180;
+/// Radius about P (mm) inside which a second contact counts as P's own limit: there the circular rays'
+/// angles tend, direction by direction, to finite limits as the point nears P (docs/method.md,
+/// "Tilt limit at P").
+constexpr double kNearP = 0.05;
+/// The drop is refined until its moves gain less than this (mm), far below any drop tolerance: the
+/// circular rays fired from P's neighbourhood are only as good as the tool's height (an error dh moves
+/// their angles by about dh / r at distance r from P).
+constexpr double kDropSettle = 1e-13;
+/// Circular rays are not fired from within this distance of P (mm): the closed form's B = |S - O1|^2 - Ri^2
+/// vanishes there and loses digits (relative error ~1e-14 / B). Beyond it the rays' angles are within
+/// O(kExclusion) rad/mm of their limit at P, and the analytic limit covers the rest.
+constexpr double kExclusion = 1e-3;
+/// Radius about P, in sample spacings, inside which circular-ray searches run in polar coordinates
+/// about P: the angles form a cone at P, whose valley a search in (u, v) would crawl down.
+constexpr double kPolarZoneSpacings = 3;
+
+/// Starts for local searches: the best samples by cost, at most `count`, each farther than
+/// `separation` from those already taken, so that distinct basins are refined.
+std::vector<int> distinct_best(const std::vector<int>& ids, const std::vector<double>& cost,
+                               const SampleSet& samples, int count, double separation) {
+  std::vector<int> order(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) order[k] = static_cast<int>(k);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
+  std::vector<int> starts;
+  const double sep2 = separation * separation;
+  for (int k : order) {
+    if (!(cost[k] < kInf) || static_cast<int>(starts.size()) >= count) break;
+    const Vec3& p = samples.points[ids[k]];
+    const bool near_taken = std::any_of(starts.begin(), starts.end(), [&](int s) {
+      return (samples.points[s] - p).squaredNorm() < sep2;
+    });
+    if (!near_taken) starts.push_back(ids[k]);
+  }
+  return starts;
+}
+
+/// Orthonormal frame of the pivot: e horizontal from the tool axis towards P, t the tool axis, a = e x t.
+struct PivotFrame {
+  Vec3 origin;  // the pseudo-insert centre O1
+  Vec3 e, t, a;
+  [[nodiscard]] PivotPoint local(const Vec3& p) const {
+    const Vec3 d = p - origin;
+    return {d.dot(e), d.dot(t), d.dot(a)};
+  }
+};
+
+/// What one sense of rotation found.
+struct SenseOutcome {
+  double separate = kInf;  // smallest turn to a separate contact (radians)
+  SurfacePoint q;
+  double limit = kInf;     // largest turn before cutting in at P
+  int evaluations = 0;
+};
+
+}  // namespace
+
+struct Planner::Impl {
+  const PartSurface& surface;
+  Cutter cutter;
+  PlanOptions opt;
+  ShadowIndex index;
+  double step_stop_mm = 0;  // refinement stops when a step moves less than this on the surface
+  double drop_settle = 0;   // ... or when its moves gain less than this in centre height (mm)
+  double tilt_settle = 0;   // ... or in turn (radians)
+  double exclusion_mm = 0;  // circular rays this close to P are not fired (their closed form degenerates)
+  double near_p_mm = 0;     // a second contact this close to P is P's own limit
+  double polar_zone_mm = 0; // circular-ray searches this close to P run in polar coordinates about P
+
+  Impl(const PartSurface& s, const Cutter& c, const PlanOptions& o) : surface(s), cutter(c), opt(o), index(s.samples()) {
+    // Steps of a hundredth of the tolerances leave the smooth optima far inside them (errors ~ step^2)
+    // and non-smooth ones (domain edges) within them.
+    step_stop_mm = 0.01 * std::min(opt.drop_tolerance_mm, opt.tilt_tolerance_deg * kDeg * cutter.ri);
+    drop_settle = kDropSettle;
+    tilt_settle = 1e-3 * opt.tilt_tolerance_deg * kDeg;
+    exclusion_mm = kExclusion;
+    near_p_mm = kNearP;
+    polar_zone_mm = kPolarZoneSpacings * s.samples().spacing_mm;
+  }
+
+  PositionReport plan(const Vec2& xy, PositionKind kind) const;
+  SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p,
+                            const std::vector<int>& ids, std::vector<double>& cost) const;
+};
+
+Planner::Planner(const PartSurface& surface, const Cutter& cutter, const PlanOptions& options) {
+  cutter.validate();
+  std::ostringstream msg;
+  if (!(options.drop_tolerance_mm > 0) || !std::isfinite(options.drop_tolerance_mm))
+    msg << "drop tolerance must be a positive number of mm";
+  else if (!(options.tilt_tolerance_deg > 0) || !std::isfinite(options.tilt_tolerance_deg))
+    msg << "tilt tolerance must be a positive number of degrees";
+  else if (!(options.max_tilt_deg > 0 && options.max_tilt_deg < 180))
+    msg << "maximum tilt must be between 0 and 180 degrees";
+  else if (!std::isfinite(options.lift_clearance_mm) || options.lift_clearance_mm < 0)
+    msg << "lift clearance must be a non-negative number of mm";
+  else if (options.starts_per_search < 1)
+    msg << "starts per search must be at least 1";
+  if (!msg.str().empty()) throw InputError(msg.str());
+  if (surface.samples().size() == 0) throw InputError("the surface has no samples");
+  impl_ = std::make_unique<Impl>(surface, cutter, options);
+}
+
+Planner::~Planner() = default;
+
+PositionReport Planner::plan_position(const Vec2& xy, PositionKind kind) const { return impl_->plan(xy, kind); }
+
+Toolpath Planner::plan(const std::vector<FootprintPoint>& footprint) const {
+  if (footprint.empty()) throw InputError("the footprint is empty: no positions to plan");
+  Toolpath path;
+  path.positions.reserve(footprint.size());
+  bool any_contact = false;
+  for (const FootprintPoint& f : footprint) {
+    ToolPosition pos = plan_position(f.xy, f.kind).position;
+    pos.pass = f.pass;
+    pos.index = f.index;
+    any_contact = any_contact || (pos.kind == PositionKind::Cut && pos.status != ContactStatus::NoSurface);
+    path.positions.push_back(pos);
+  }
+  if (!any_contact) throw InputError("the footprint lies entirely off the surface: no cut position touches it");
+  return path;
+}
+
+SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p,
+                                         const std::vector<int>& ids, std::vector<double>& cost) const {
+  const SampleSet& samples = surface.samples();
+  const double max_tilt = opt.max_tilt_deg * kDeg;
+  const auto turn = [&](const Vec3& s) {
+    if ((s - p.p).squaredNorm() < exclusion_mm * exclusion_mm) return kInf;
+    const CircularRayHit hit = fire_circular_ray(cutter, frame.local(s));
+    const double beta = sense > 0 ? hit.positive : hit.negative;
+    return beta <= max_tilt ? beta : kInf;
+  };
+  for (size_t k = 0; k < ids.size(); ++k) cost[k] = turn(samples.points[ids[k]]);
+  SenseOutcome out;
+  const PointCost cost_fn = turn;
+  for (int start : distinct_best(ids, cost, samples, opt.starts_per_search, 2.5 * samples.spacing_mm)) {
+    // Searches near P run about P, in polar coordinates; one that leaves that zone, or enters it,
+    // carries on in the other coordinates.
+    const Vec2 from = samples.params[start];
+    const auto around_p = [&](const Vec2& at) {
+      return search_around(surface, p, at, cost_fn, exclusion_mm, polar_zone_mm, step_stop_mm, tilt_settle);
+    };
+    SurfaceSearchResult r = (samples.points[start] - p.p).norm() < polar_zone_mm
+                                ? around_p(from)
+                                : search_in_parameters(surface, from, cost_fn, step_stop_mm, tilt_settle, p.p, polar_zone_mm);
+    out.evaluations += r.evaluations;
+    if (r.entered_zone) {
+      r = around_p(r.at.param);
+      out.evaluations += r.evaluations;
+    }
+    if (r.reached_outer) {
+      r = search_in_parameters(surface, r.at.param, cost_fn, step_stop_mm, tilt_settle);
+      out.evaluations += r.evaluations;
+    }
+    if (!(r.value < kInf)) continue;
+    if (r.reached_centre || (r.at.p - p.p).norm() < near_p_mm) {
+      out.limit = std::min(out.limit, r.value);  // the search ran into P: its neighbourhood's own limit
+    } else if (r.value < out.separate) {
+      out.separate = r.value;
+      out.q = r.at;
+    }
+  }
+  return out;
+}
+
+PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind) const {
+  const SampleSet& samples = surface.samples();
+  PositionReport report;
+  ToolPosition& pos = report.position;
+  pos.kind = kind;
+  pos.footprint = xy;
+  pos.axis = Vec3(0, 0, 1);
+
+  // 1. Vertical rays from the samples in the shadow; refine the best few on the exact surface.
+  std::vector<int> ids;
+  index.samples_within(xy, cutter.ro + cutter.ri, ids);
+  report.drop_samples = static_cast<int>(ids.size());
+  const auto drop_cost = [&](const Vec3& s) {
+    return -touch_height(cutter, (s.head<2>() - xy).norm(), s.z());
+  };
+  std::vector<double> cost(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) cost[k] = drop_cost(samples.points[ids[k]]);
+  double centre_z = -kInf;
+  SurfacePoint p;
+  for (int start : distinct_best(ids, cost, samples, opt.starts_per_search, 2.5 * samples.spacing_mm)) {
+    const SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, drop_settle);
+    report.evaluations += r.evaluations;
+    if (-r.value > centre_z) {
+      centre_z = -r.value;
+      p = r.at;
+    }
+  }
+  if (!(centre_z > -kInf)) {
+    pos.status = kind == PositionKind::Lift ? ContactStatus::Lift : ContactStatus::NoSurface;
+    pos.drop_z = surface.bounds().max.z() + opt.lift_clearance_mm;
+    pos.tip = Vec3(xy.x(), xy.y(), pos.drop_z);
+    return report;
+  }
+  pos.drop_z = centre_z - cutter.ri;
+  pos.tip = Vec3(xy.x(), xy.y(), pos.drop_z);
+  if (kind == PositionKind::Lift) {
+    pos.status = ContactStatus::Lift;
+    pos.tip.z() += opt.lift_clearance_mm;
+    return report;
+  }
+  pos.p1 = p.p;
+
+  // 2. The pseudo-insert through P. A bull-nose touching with its flat bottom has none.
+  const Vec2 radial = p.p.head<2>() - xy;
+  const double rho_p = radial.norm();
+  constexpr double kOnFlat = 1e-9;  // relative: P this far inside the flat's rim is on the flat
+  if (rho_p <= kOnFlat * cutter.ro || (cutter.kind == CutterKind::Bullnose && rho_p < cutter.ro * (1 - kOnFlat))) {
+    pos.status = ContactStatus::FlatContact;
+    return report;
+  }
+  PivotFrame frame;
+  frame.e = Vec3(radial.x() / rho_p, radial.y() / rho_p, 0);
+  frame.t = Vec3(0, 0, 1);
+  frame.a = frame.e.cross(frame.t);
+  frame.origin = Vec3(xy.x(), xy.y(), centre_z) + cutter.ro * frame.e;
+  const PivotPoint pl = frame.local(p.p);
+  const double lambda_p = std::atan2(pl.y, pl.x);
+
+  // 3. The limit set by P itself, from the surface's curvature there (where it is smooth and tangent).
+  LocalTiltLimit limit{kInf, kInf};
+  bool smooth_at_p = false;
+  const Vec3 inward = (frame.origin - p.p) / cutter.ri;
+  const std::optional<LocalShape> shape = p.on_boundary ? std::nullopt : surface.local_shape(p.param);
+  constexpr double kTangent = 1e-4;  // radians between surface and tool normals that still count as tangent
+  if (shape && std::abs(shape->normal.dot(inward)) > std::cos(kTangent)) {
+    smooth_at_p = true;
+    const Vec3 m = frame.a.cross(inward);  // along the insert circle at P
+    limit = local_tilt_limit(cutter, lambda_p, shape->second_form(m, m, inward),
+                             shape->second_form(m, frame.a, inward), shape->second_form(frame.a, frame.a, inward));
+  }
+
+  // 4. Circular rays from every sample the turning tool can reach (all lie within 2 Ro + Ri of O1).
+  index.samples_within(frame.origin.head<2>(), 2 * cutter.ro + cutter.ri, ids);
+  report.circular_samples = static_cast<int>(ids.size());
+  cost.resize(ids.size());
+  SenseOutcome senses[2] = {search_sense(+1, frame, p, ids, cost), search_sense(-1, frame, p, ids, cost)};
+  // Where the surface is smooth at P its limit is the closed form; the rays' own values near P carry an
+  // error of order (P's position error) / r and only stand in where there is no closed form.
+  if (smooth_at_p) {
+    senses[0].limit = limit.positive;
+    senses[1].limit = limit.negative;
+  }
+  report.evaluations += senses[0].evaluations + senses[1].evaluations;
+  report.curvature_limit_positive_deg = limit.positive / kDeg;
+  report.curvature_limit_negative_deg = limit.negative / kDeg;
+  report.limit_positive_deg = senses[0].limit / kDeg;
+  report.limit_negative_deg = senses[1].limit / kDeg;
+
+  // 5. Choose: a separate contact reached before P's limit beats a turn stopped at the limit, then
+  //    the smaller turn. A sense that finds no separate contact at all leaves the tool as dropped.
+  struct Choice {
+    int sense;
+    double turn;
+    bool two;
+  };
+  std::optional<Choice> best;
+  for (int k = 0; k < 2; ++k) {
+    if ((opt.sense == TiltSense::Positive && k == 1) || (opt.sense == TiltSense::Negative && k == 0)) continue;
+    const SenseOutcome& s = senses[k];
+    if (!(s.separate < kInf)) continue;
+    const bool two = s.separate <= s.limit;
+    const Choice c{k, two ? s.separate : s.limit, two};
+    if (!best || (c.two && !best->two) || (c.two == best->two && c.turn < best->turn)) best = c;
+  }
+  if (!best) {
+    pos.status = ContactStatus::SingleContact;
+    return report;
+  }
+  const double beta = (best->sense == 0 ? 1 : -1) * best->turn;
+  pos.status = best->two ? ContactStatus::TwoContacts : ContactStatus::LimitedAtP;
+  if (best->two) pos.p2 = senses[best->sense].q.p;
+  pos.tilt_deg = beta / kDeg;
+
+  // 6. Turn the tool by beta about the pivot axis through O1.
+  const Vec3 centre = frame.origin - cutter.ro * (frame.e * std::cos(beta) + frame.t * std::sin(beta));
+  pos.axis = frame.t * std::cos(beta) - frame.e * std::sin(beta);
+  pos.tip = centre - cutter.ri * pos.axis;
+  return report;
+}
+
+}  // namespace vcrf

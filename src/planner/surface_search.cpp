@@ -1,0 +1,84 @@
+#include "planner/surface_search.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "planner/pattern_search.h"
+
+namespace vcrf {
+namespace {
+
+constexpr double kOnEdge = 1e-12;  // parameter distance that counts as on the domain's edge
+
+SurfacePoint surface_point(const PartSurface& surface, const ParamDomain& d, const Vec2& param) {
+  const bool edge = ((param - d.lo).array() < kOnEdge).any() || ((d.hi - param).array() < kOnEdge).any();
+  return {surface.point(param), param, edge};
+}
+
+}  // namespace
+
+SurfaceSearchResult search_in_parameters(const PartSurface& surface, const Vec2& start, const PointCost& cost,
+                                         double stop_mm, double value_tolerance, const Vec3& zone_centre,
+                                         double zone_radius_mm) {
+  const ParamDomain d = surface.domain();
+  LocalSearchOptions opt;
+  opt.lo = d.lo;
+  opt.hi = d.hi;
+  opt.step = d.cell;
+  opt.stop_fraction = stop_mm / d.cell_mm;
+  opt.value_tolerance = value_tolerance;
+  if (zone_radius_mm > 0) {
+    opt.abort_at = [&](const Vec2& uv) {
+      return (surface.point(uv) - zone_centre).squaredNorm() < zone_radius_mm * zone_radius_mm;
+    };
+  }
+  const LocalSearchResult r = local_minimize([&](const Vec2& uv) { return cost(surface.point(uv)); }, start, opt);
+  SurfaceSearchResult out;
+  out.at = surface_point(surface, d, r.x);
+  out.value = r.value;
+  out.evaluations = r.evaluations;
+  out.entered_zone = r.aborted;
+  return out;
+}
+
+SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint& centre, const Vec2& start,
+                                  const PointCost& cost, double r_min_mm, double r_max_mm, double stop_mm,
+                                  double value_tolerance) {
+  const ParamDomain d = surface.domain();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // param = centre + exp(tau) (cos psi, sin psi) * cell: exp(tau) counts cells, each at most cell_mm.
+  const double tau_min = std::log(r_min_mm / d.cell_mm), tau_max = std::log(r_max_mm / d.cell_mm);
+  const auto param_at = [&](const Vec2& polar) {
+    const double r = std::exp(polar.x());
+    return Vec2(centre.param.x() + r * std::cos(polar.y()) * d.cell.x(),
+                centre.param.y() + r * std::sin(polar.y()) * d.cell.y());
+  };
+  const auto inside = [&](const Vec2& uv) { return (uv.array() >= d.lo.array()).all() && (uv.array() <= d.hi.array()).all(); };
+  const auto f = [&](const Vec2& polar) {
+    const Vec2 uv = param_at(polar);
+    return inside(uv) ? cost(surface.point(uv)) : inf;
+  };
+  const Vec2 offset = (start - centre.param).cwiseQuotient(d.cell);
+  const double r0 = offset.norm();
+  const Vec2 polar0(std::clamp(std::log(std::max(r0, 1e-300)), tau_min, tau_max), std::atan2(offset.y(), offset.x()));
+  LocalSearchOptions opt;
+  constexpr double kTwoTurns = 4 * std::numbers::pi;  // psi is periodic: leave it room to wander
+  opt.lo = Vec2(tau_min, polar0.y() - kTwoTurns);
+  opt.hi = Vec2(tau_max, polar0.y() + kTwoTurns);
+  opt.step = Vec2(0.5, 0.25);
+  // A step (dtau, dpsi) moves at most r (|dtau| + |dpsi|) on the surface, r <= r_max.
+  opt.stop_fraction = stop_mm / (r_max_mm * 0.75);
+  opt.value_tolerance = value_tolerance;
+  const LocalSearchResult r = local_minimize(f, polar0, opt);
+  SurfaceSearchResult out;
+  out.at = surface_point(surface, d, param_at(r.x).cwiseMax(d.lo).cwiseMin(d.hi));
+  out.value = r.value;
+  out.evaluations = r.evaluations;
+  const double slack = 0.05;  // in tau: within 5 % of the bound in radius
+  out.reached_centre = r.x.x() < tau_min + slack;
+  out.reached_outer = r.x.x() > tau_max - slack;
+  return out;
+}
+
+}  // namespace vcrf

@@ -1,0 +1,34 @@
+// Local searches on a part surface, in its 2-D parameters: plain (u, v) coordinates, or polar
+// coordinates about a point, where costs that are cone-shaped at the point (the circular rays' angles
+// about the first contact P) become smooth and their valley towards the point a straight line.
+#pragma once
+
+#include "vcrf/part_surface.h"
+
+namespace vcrf {
+
+struct SurfaceSearchResult {
+  SurfacePoint at;
+  double value = 0;
+  int evaluations = 0;
+  bool entered_zone = false;    ///< plain search: stopped on entering the zone it was told to avoid
+  bool reached_centre = false;  ///< polar search: ran down to its innermost radius
+  bool reached_outer = false;   ///< polar search: the minimum lies beyond its outer radius
+};
+
+/// Minimises `cost` from parameter `start` until steps move less than `stop_mm` on the surface, or
+/// the cost settles to within `value_tolerance` (see LocalSearchOptions). With
+/// zone_radius_mm > 0 it stops as soon as it comes within that distance of `zone_centre`.
+[[nodiscard]] SurfaceSearchResult search_in_parameters(const PartSurface& surface, const Vec2& start,
+                                                       const PointCost& cost, double stop_mm,
+                                                       double value_tolerance,
+                                                       const Vec3& zone_centre = Vec3::Zero(),
+                                                       double zone_radius_mm = 0);
+
+/// Minimises `cost` in polar coordinates (log r, psi) about `centre`, r between r_min_mm and r_max_mm
+/// (measured in parameter cells of at most cell_mm each), from parameter `start`.
+[[nodiscard]] SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint& centre,
+                                                const Vec2& start, const PointCost& cost, double r_min_mm,
+                                                double r_max_mm, double stop_mm, double value_tolerance);
+
+}  // namespace vcrf

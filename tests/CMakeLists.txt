@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: one file per algorithm, mirroring src/.
+add_executable(vcrf_tests
+  surface/bezier_patch_test.cpp
+  rays/circular_ray_test.cpp
+  planner/drop_closed_form_test.cpp
+  planner/tilt_closed_form_test.cpp
+  planner/local_tilt_limit_test.cpp
+  planner/footprint_test.cpp
+  planner/paper_surfaces_test.cpp
+  io/toolpath_io_test.cpp
+  io/surface_io_test.cpp
+  verifier_test.cpp)
+target_include_directories(vcrf_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vcrf_tests PRIVATE vcrf::core GTest::gtest GTest::gtest_main vcrf_warnings)
+gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
+
+# End to end: the command line, as a user runs it.
+add_test(NAME cli_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
+add_test(NAME cli_bad_input
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh)
