@@ -61,9 +61,10 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
               std::string(to_string(cutter.kind)).c_str(), cutter.ro, cutter.ri);
   std::printf("  positions      %d cut + %d lift\n", cuts, lifts);
   std::printf("  two contacts   %d\n", counts[ContactStatus::TwoContacts]);
-  std::printf("  limited at P   %d   (tilt stopped where turning further would cut in at P)\n",
+  std::printf("  limited at P   %d   (one contact: tilted until turning further would cut in at P)\n",
               counts[ContactStatus::LimitedAtP]);
-  std::printf("  single contact %d   (no second contact within the tilt range)\n", counts[ContactStatus::SingleContact]);
+  std::printf("  single contact %d   (one contact, untilted: nothing within the maximum tilt)\n",
+              counts[ContactStatus::SingleContact]);
   std::printf("  flat contact   %d   (bull-nose resting on its flat bottom)\n", counts[ContactStatus::FlatContact]);
   std::printf("  off the part   %d\n", counts[ContactStatus::NoSurface]);
   if (drop.lo <= drop.hi) {

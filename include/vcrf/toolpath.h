@@ -15,10 +15,11 @@ enum class PositionKind { Cut, Lift };
 enum class ContactStatus {
   /// Tilted about the pseudo-insert axis until a separate second point Q touched.
   TwoContacts,
-  /// A separate contact exists further round, but tilting that far would cut in at P (the insert's
-  /// curvature stops matching the surface, or a bull-nose's flat bottom reaches P): tilted to that limit.
+  /// One contact: turning further would cut in at P before any separate contact is reached (the
+  /// insert's cross curvature stops exceeding the surface's, or a bull-nose's flat bottom reaches P),
+  /// so the tool is tilted to that limit. A convex solid on a convex region ends here.
   LimitedAtP,
-  /// No second contact within the tilt range (e.g. a convex solid on a convex region): left as dropped.
+  /// One contact and no tilt: neither a separate contact nor a limit at P within the maximum tilt.
   SingleContact,
   /// First contact on the flat bottom of a bull-nose: it has no pseudo-insert to turn about.
   FlatContact,

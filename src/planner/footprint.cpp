@@ -40,8 +40,8 @@ void check(const char* what, double start, double end, double step) {
 }  // namespace
 
 std::vector<FootprintPoint> make_footprint(const FootprintSpec& spec) {
-  check("side step", spec.across_start, spec.across_end, spec.side_step);
-  check("forward step", spec.along_start, spec.along_end, spec.forward_step);
+  check("across the passes (side step)", spec.across_start, spec.across_end, spec.side_step);
+  check("along the passes (forward step)", spec.along_start, spec.along_end, spec.forward_step);
   const std::vector<double> across = stations(spec.across_start, spec.across_end, spec.side_step);
   const std::vector<double> along_cuts = stations(spec.along_start, spec.along_end, spec.forward_step);
   if (static_cast<double>(across.size()) * along_cuts.size() > kMaxPositions)

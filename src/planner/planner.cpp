@@ -271,8 +271,9 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind) const {
   report.limit_positive_deg = senses[0].limit / kDeg;
   report.limit_negative_deg = senses[1].limit / kDeg;
 
-  // 5. Choose: a separate contact reached before P's limit beats a turn stopped at the limit, then
-  //    the smaller turn. A sense that finds no separate contact at all leaves the tool as dropped.
+  // 5. Each sense turns to a separate contact or to P's limit, whichever comes first (within the
+  //    maximum tilt). A separate contact beats a turn stopped at the limit, then the smaller turn wins.
+  //    With neither in either sense the tool stays as dropped.
   struct Choice {
     int sense;
     double turn;
@@ -282,9 +283,9 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind) const {
   for (int k = 0; k < 2; ++k) {
     if ((opt.sense == TiltSense::Positive && k == 1) || (opt.sense == TiltSense::Negative && k == 0)) continue;
     const SenseOutcome& s = senses[k];
-    if (!(s.separate < kInf)) continue;
     const bool two = s.separate <= s.limit;
     const Choice c{k, two ? s.separate : s.limit, two};
+    if (!(c.turn <= opt.max_tilt_deg * kDeg)) continue;
     if (!best || (c.two && !best->two) || (c.two == best->two && c.turn < best->turn)) best = c;
   }
   if (!best) {

@@ -29,7 +29,7 @@ TEST(SurfaceIo, MalformedInputNamesTheProblem) {
             std::string::npos);
   EXPECT_NE(message(R"({"type": "bezier", "control_points": [[[0,0,0],[1,0,0]],[[0,1,0]]]})").find("rectangular"),
             std::string::npos);
-  EXPECT_NE(message(R"({"type": "bezier", "control_points": [[[0,0,0],[1,0,0]],[[0,1,1e999],[1,1,0]]]})").find("finite"),
+  EXPECT_NE(message(R"({"type": "bezier", "control_points": [[[0,0,0],[1,0,0]],[[0,1,1e999],[1,1,0]]]})").find("overflow"),
             std::string::npos);
   EXPECT_THROW((void)load_surface("/no/such/file.json"), InputError);
 }

@@ -62,15 +62,18 @@ TEST_P(PaperSurface, RefiningFurtherChangesResultsByLessThanTheTolerance) {
   const Toolpath b = plan(c, 0.5, fine);
   ASSERT_EQ(a.positions.size(), b.positions.size());
   double drop = 0, tilt = 0;
-  int status_changes = 0;
   for (size_t k = 0; k < a.positions.size(); ++k) {
-    drop = std::max(drop, std::abs(a.positions[k].drop_z - b.positions[k].drop_z));
-    if (a.positions[k].status != b.positions[k].status) ++status_changes;
-    else tilt = std::max(tilt, std::abs(a.positions[k].tilt_deg - b.positions[k].tilt_deg));
+    const ToolPosition &pa = a.positions[k], &pb = b.positions[k];
+    drop = std::max(drop, std::abs(pa.drop_z - pb.drop_z));
+    tilt = std::max(tilt, std::abs(pa.tilt_deg - pb.tilt_deg));
+    // Where a separate contact and P's limit come at the same turn, either may be named; the turn agrees.
+    const auto tie = [](ContactStatus s) { return s == ContactStatus::TwoContacts || s == ContactStatus::LimitedAtP; };
+    if (!(tie(pa.status) && tie(pb.status))) {
+      EXPECT_EQ(pa.status, pb.status) << "position " << k;
+    }
   }
   EXPECT_LT(drop, 1e-4);
   EXPECT_LT(tilt, 1e-3);
-  EXPECT_EQ(status_changes, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(ThreeSurfacesTwoCutters, PaperSurface,

@@ -45,10 +45,13 @@ TEST_P(TiltInTrough, TwoContactsWhereTheAxisPointsAtTheCylinderAxis) {
   const Vec3 axis = (Vec3(2.0, 0, zc) - centre).normalized();
   EXPECT_NEAR((p.axis - axis).norm(), 0, 1e-6);
   EXPECT_NEAR((p.tip - (centre - cutter.ri * axis)).norm(), 0, 1e-5);
-  // Both contacts on the cylinder, Ri beyond their insert centres, on opposite sides of the axis.
+  // Both contacts on the cylinder, beyond the insert centres O1 (angle alpha1 from the bottom) and
+  // O2 (alpha1 - 2 gamma).
   ASSERT_TRUE(p.p1 && p.p2);
   for (const Vec3& c : {*p.p1, *p.p2}) EXPECT_NEAR(std::hypot(c.y(), c.z() - zc), rc, 1e-9);
-  EXPECT_LT(p.p1->y() * p.p2->y(), 0);
+  const auto angle = [&](const Vec3& c) { return std::atan2(side * c.y(), zc - c.z()); };
+  EXPECT_NEAR(angle(*p.p1), alpha1, 1e-6);
+  EXPECT_NEAR(angle(*p.p2), alpha1 - 2 * gamma, 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothCutters, TiltInTrough,
