@@ -23,8 +23,8 @@ constexpr double kDeg = std::numbers::pi / 180;
 /// "Tilt limit at P").
 constexpr double kNearP = 0.05;
 /// The drop is refined until its moves gain less than this (mm), far below any drop tolerance: the
-/// circular rays fired from P's neighbourhood are only as good as the tool's height (an error dh moves
-/// their angles by about dh / r at distance r from P).
+/// circular rays fired from P's neighbourhood are only as good as P and the tool's height (an error
+/// that tilts the tool's tangent plane at P by theta moves their angles by about theta / r at distance r).
 constexpr double kDropSettle = 1e-13;
 /// Circular rays are not fired from within this distance of P (mm): the closed form's B = |S - O1|^2 - Ri^2
 /// vanishes there and loses digits (relative error ~1e-14 / B). Beyond it the rays' angles are within
@@ -53,6 +53,20 @@ std::vector<int> distinct_best(const std::vector<int>& ids, const std::vector<do
   }
   return starts;
 }
+
+/// Remembers where local searches ended, so that a later start in a basin already searched is skipped.
+class SearchedBasins {
+ public:
+  explicit SearchedBasins(double separation) : sep2_(separation * separation) {}
+  [[nodiscard]] bool covers(const Vec3& start) const {
+    return std::any_of(ends_.begin(), ends_.end(), [&](const Vec3& e) { return (e - start).squaredNorm() < sep2_; });
+  }
+  void add(const Vec3& end) { ends_.push_back(end); }
+
+ private:
+  double sep2_;
+  std::vector<Vec3> ends_;
+};
 
 /// Orthonormal frame of the pivot: e horizontal from the tool axis towards P, t the tool axis, a = e x t.
 struct PivotFrame {
@@ -153,7 +167,9 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   for (size_t k = 0; k < ids.size(); ++k) cost[k] = turn(samples.points[ids[k]]);
   SenseOutcome out;
   const PointCost cost_fn = turn;
+  SearchedBasins searched(2.5 * samples.spacing_mm);
   for (int start : distinct_best(ids, cost, samples, opt.starts_per_search, 2.5 * samples.spacing_mm)) {
+    if (searched.covers(samples.points[start])) continue;
     // Searches near P run about P, in polar coordinates; one that leaves that zone, or enters it,
     // carries on in the other coordinates.
     const Vec2 from = samples.params[start];
@@ -172,6 +188,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
       r = search_in_parameters(surface, r.at.param, cost_fn, step_stop_mm, tilt_settle);
       out.evaluations += r.evaluations;
     }
+    searched.add(r.at.p);
     if (!(r.value < kInf)) continue;
     if (r.reached_centre || (r.at.p - p.p).norm() < near_p_mm) {
       out.limit = std::min(out.limit, r.value);  // the search ran into P: its neighbourhood's own limit
@@ -202,8 +219,11 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind) const {
   for (size_t k = 0; k < ids.size(); ++k) cost[k] = drop_cost(samples.points[ids[k]]);
   double centre_z = -kInf;
   SurfacePoint p;
+  SearchedBasins searched(2.5 * samples.spacing_mm);
   for (int start : distinct_best(ids, cost, samples, opt.starts_per_search, 2.5 * samples.spacing_mm)) {
+    if (searched.covers(samples.points[start])) continue;
     const SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, drop_settle);
+    searched.add(r.at.p);
     report.evaluations += r.evaluations;
     if (-r.value > centre_z) {
       centre_z = -r.value;

@@ -64,12 +64,13 @@ CircularRayHit fire_circular_ray(const Cutter& c, const PivotPoint& p) {
   const int n = circle_tool_intersections(c, p, hits);
   constexpr double inf = std::numeric_limits<double>::infinity();
   CircularRayHit out{inf, inf};
-  const double phi = std::atan2(p.y, p.x);
   for (int k = 0; k < n; ++k) {
-    const double hit_phi = std::atan2(hits[k].y(), hits[k].x());
-    // The tool turning by +beta carries the point, in the tool's frame, from phi to phi - beta.
-    out.positive = std::min(out.positive, wrap_two_pi(phi - hit_phi));
-    out.negative = std::min(out.negative, wrap_two_pi(hit_phi - phi));
+    // The tool turning by +beta carries the point, in the tool's frame, from its angle phi to
+    // phi - beta: beta is the angle from the hit to the point, atan2(hit x point, hit . point).
+    const Vec2& h = hits[k];
+    const double from_hit = std::atan2(h.x() * p.y - h.y() * p.x, h.x() * p.x + h.y() * p.y);
+    out.positive = std::min(out.positive, wrap_two_pi(from_hit));
+    out.negative = std::min(out.negative, wrap_two_pi(-from_hit));
   }
   return out;
 }

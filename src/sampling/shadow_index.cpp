@@ -2,37 +2,48 @@
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
-#include <algorithm>
 
 namespace vcrf {
 
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Triangle = Kernel::Triangle_3;
-using TriangleIterator = std::vector<Triangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
-using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+using CgalPoint = Kernel::Point_3;
+using PointIterator = std::vector<CgalPoint>::const_iterator;
 
-Kernel::Point_3 to_cgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+/// An AABB-tree primitive that is one sample point (the tree's Primitive concept: Id, Datum, Point).
+class SamplePrimitive {
+ public:
+  using Id = PointIterator;
+  using Datum = CgalPoint;
+  using Point = Kernel::Point_3;
+  SamplePrimitive() = default;
+  explicit SamplePrimitive(PointIterator it) : it_(it) {}
+  [[nodiscard]] const Datum& datum() const { return *it_; }
+  [[nodiscard]] Id id() const { return it_; }
+  [[nodiscard]] const Point& reference_point() const { return *it_; }
+
+ private:
+  PointIterator it_{};
+};
+
+using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, SamplePrimitive>>;
 }  // namespace
 
 struct ShadowIndex::Tree {
-  std::vector<Triangle> triangles;
+  std::vector<CgalPoint> points;
   AabbTree tree;
   double z_low = 0, z_high = 0;
 };
 
 ShadowIndex::ShadowIndex(const SampleSet& samples) : samples_(samples), tree_(std::make_unique<Tree>()) {
-  tree_->triangles.reserve(samples.triangles.size());
+  tree_->points.reserve(samples.points.size());
   Box3 box;
-  for (const Vec3& p : samples.points) box.extend(p);
-  for (const auto& t : samples.triangles)
-    tree_->triangles.emplace_back(to_cgal(samples.points[t[0]]), to_cgal(samples.points[t[1]]),
-                                  to_cgal(samples.points[t[2]]));
-  tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
+  for (const Vec3& p : samples.points) {
+    tree_->points.emplace_back(p.x(), p.y(), p.z());
+    box.extend(p);
+  }
+  tree_->tree.insert(tree_->points.cbegin(), tree_->points.cend());
   tree_->tree.build();
   tree_->z_low = box.min.z() - 1;
   tree_->z_high = box.max.z() + 1;
@@ -42,23 +53,19 @@ ShadowIndex::~ShadowIndex() = default;
 
 void ShadowIndex::samples_within(const Vec2& centre, double radius, std::vector<int>& out) const {
   out.clear();
-  if (tree_->triangles.empty()) return;
-  // The prism over the disk is bounded by the box over its square; cells touching the box hold every
-  // sample in the disk (each sample is a corner of the cells around it).
+  if (tree_->points.empty()) return;
+  // The vertical prism over the disk lies in the box over its square: the tree gives the samples in
+  // that box, the disk test keeps those in the shadow.
   const Kernel::Iso_cuboid_3 box(centre.x() - radius, centre.y() - radius, tree_->z_low, centre.x() + radius,
                                  centre.y() + radius, tree_->z_high);
-  std::vector<Primitive::Id> hits;
+  std::vector<SamplePrimitive::Id> hits;
   tree_->tree.all_intersected_primitives(box, std::back_inserter(hits));
   const double r2 = radius * radius;
-  for (const auto& id : hits) {
-    const auto& tri = samples_.triangles[static_cast<size_t>(id - tree_->triangles.cbegin())];
-    for (int v : tri) {
-      const Vec3& p = samples_.points[v];
-      if ((p.head<2>() - centre).squaredNorm() <= r2) out.push_back(v);
-    }
+  for (const PointIterator& it : hits) {
+    const int k = static_cast<int>(it - tree_->points.cbegin());
+    if ((samples_.points[k].head<2>() - centre).squaredNorm() <= r2) out.push_back(k);
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  std::sort(out.begin(), out.end());  // a fixed order, whatever the tree's traversal
 }
 
 }  // namespace vcrf

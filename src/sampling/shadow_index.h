@@ -1,4 +1,4 @@
-// Selects the samples in the tool's shadow: a CGAL AABB tree over the sample set's triangles, queried
+// Selects the samples in the tool's shadow: a CGAL AABB tree over the sample points, queried
 // with the vertical prism over a disk. CGAL stays behind this pimpl.
 #pragma once
 
