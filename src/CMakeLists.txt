@@ -3,6 +3,7 @@ add_library(vcrf_core
   surface/bezier_patch.cpp
   surface/patch_surface.cpp
   sampling/shadow_index.cpp
+  sampling/sample_neighbours.cpp
   tool/cutter.cpp
   rays/circular_ray.cpp
   planner/pattern_search.cpp

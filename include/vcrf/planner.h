@@ -26,7 +26,7 @@ struct PlanOptions {
   double max_tilt_deg = 60;          ///< circular rays that need a larger turn are not contacts
   TiltSense sense = TiltSense::Smaller;
   double lift_clearance_mm = 10;     ///< lift positions hold the tip this far above the dropped height
-  int starts_per_search = 4;         ///< distinct coarse minima refined in each search
+  int starts_per_search = 6;         ///< lowest discrete local minima of the samples refined in each search
 };
 
 /// One cut position and how it was reached.
@@ -59,6 +59,7 @@ class Planner {
 
  private:
   struct Impl;
+  struct Workspace;
   std::unique_ptr<Impl> impl_;
 };
 

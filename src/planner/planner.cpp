@@ -10,6 +10,7 @@
 #include "planner/surface_search.h"
 #include "rays/circular_ray.h"
 #include "rays/vertical_ray.h"
+#include "sampling/sample_neighbours.h"
 #include "sampling/shadow_index.h"
 #include "vcrf/error.h"
 
@@ -34,40 +35,6 @@ constexpr double kExclusion = 1e-3;
 /// about P: the angles form a cone at P, whose valley a search in (u, v) would crawl down.
 constexpr double kPolarZoneSpacings = 3;
 
-/// Starts for local searches: the best samples by cost, at most `count`, each farther than
-/// `separation` from those already taken, so that distinct basins are refined.
-std::vector<int> distinct_best(const std::vector<int>& ids, const std::vector<double>& cost,
-                               const SampleSet& samples, int count, double separation) {
-  std::vector<int> order(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) order[k] = static_cast<int>(k);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] < cost[b]; });
-  std::vector<int> starts;
-  const double sep2 = separation * separation;
-  for (int k : order) {
-    if (!(cost[k] < kInf) || static_cast<int>(starts.size()) >= count) break;
-    const Vec3& p = samples.points[ids[k]];
-    const bool near_taken = std::any_of(starts.begin(), starts.end(), [&](int s) {
-      return (samples.points[s] - p).squaredNorm() < sep2;
-    });
-    if (!near_taken) starts.push_back(ids[k]);
-  }
-  return starts;
-}
-
-/// Remembers where local searches ended, so that a later start in a basin already searched is skipped.
-class SearchedBasins {
- public:
-  explicit SearchedBasins(double separation) : sep2_(separation * separation) {}
-  [[nodiscard]] bool covers(const Vec3& start) const {
-    return std::any_of(ends_.begin(), ends_.end(), [&](const Vec3& e) { return (e - start).squaredNorm() < sep2_; });
-  }
-  void add(const Vec3& end) { ends_.push_back(end); }
-
- private:
-  double sep2_;
-  std::vector<Vec3> ends_;
-};
-
 /// Orthonormal frame of the pivot: e horizontal from the tool axis towards P, t the tool axis, a = e x t.
 struct PivotFrame {
   Vec3 origin;  // the pseudo-insert centre O1
@@ -88,11 +55,20 @@ struct SenseOutcome {
 
 }  // namespace
 
+/// Scratch for planning positions one after another, reused so that the hot loop does not allocate.
+struct Planner::Workspace {
+  std::vector<int> ids;             // samples selected by the shadow index
+  std::vector<double> cost;         // cost of each of them
+  std::vector<double> by_sample;    // cost indexed by sample, +infinity outside the selection
+  explicit Workspace(int samples) : by_sample(samples, kInf) {}
+};
+
 struct Planner::Impl {
   const PartSurface& surface;
   Cutter cutter;
   PlanOptions opt;
   ShadowIndex index;
+  SampleNeighbours neighbours;
   double step_stop_mm = 0;  // refinement stops when a step moves less than this on the surface
   double drop_settle = 0;   // ... or when its moves gain less than this in centre height (mm)
   double tilt_settle = 0;   // ... or in turn (radians)
@@ -100,7 +76,7 @@ struct Planner::Impl {
   double near_p_mm = 0;     // a second contact this close to P is P's own limit
   double polar_zone_mm = 0; // circular-ray searches this close to P run in polar coordinates about P
 
-  Impl(const PartSurface& s, const Cutter& c, const PlanOptions& o) : surface(s), cutter(c), opt(o), index(s.samples()) {
+  Impl(const PartSurface& s, const Cutter& c, const PlanOptions& o) : surface(s), cutter(c), opt(o), index(s.samples()), neighbours(s.samples()) {
     // Steps of a hundredth of the tolerances leave the smooth optima far inside them (errors ~ step^2)
     // and non-smooth ones (domain edges) within them.
     step_stop_mm = 0.01 * std::min(opt.drop_tolerance_mm, opt.tilt_tolerance_deg * kDeg * cutter.ri);
@@ -111,9 +87,12 @@ struct Planner::Impl {
     polar_zone_mm = kPolarZoneSpacings * s.samples().spacing_mm;
   }
 
-  PositionReport plan(const Vec2& xy, PositionKind kind) const;
-  SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p,
-                            const std::vector<int>& ids, std::vector<double>& cost) const;
+  PositionReport plan(const Vec2& xy, PositionKind kind, Workspace& work) const;
+  SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, Workspace& work) const;
+  /// Starts for local searches: the discrete local minima of work.cost over work.ids, best first.
+  std::vector<int> starts(Workspace& work) const {
+    return discrete_local_minima(work.ids, work.cost, neighbours, work.by_sample, opt.starts_per_search);
+  }
 };
 
 Planner::Planner(const PartSurface& surface, const Cutter& cutter, const PlanOptions& options) {
@@ -136,15 +115,19 @@ Planner::Planner(const PartSurface& surface, const Cutter& cutter, const PlanOpt
 
 Planner::~Planner() = default;
 
-PositionReport Planner::plan_position(const Vec2& xy, PositionKind kind) const { return impl_->plan(xy, kind); }
+PositionReport Planner::plan_position(const Vec2& xy, PositionKind kind) const {
+  Workspace work(impl_->surface.samples().size());
+  return impl_->plan(xy, kind, work);
+}
 
 Toolpath Planner::plan(const std::vector<FootprintPoint>& footprint) const {
   if (footprint.empty()) throw InputError("the footprint is empty: no positions to plan");
   Toolpath path;
   path.positions.reserve(footprint.size());
   bool any_contact = false;
+  Workspace work(impl_->surface.samples().size());
   for (const FootprintPoint& f : footprint) {
-    ToolPosition pos = plan_position(f.xy, f.kind).position;
+    ToolPosition pos = impl_->plan(f.xy, f.kind, work).position;
     pos.pass = f.pass;
     pos.index = f.index;
     any_contact = any_contact || (pos.kind == PositionKind::Cut && pos.status != ContactStatus::NoSurface);
@@ -155,7 +138,7 @@ Toolpath Planner::plan(const std::vector<FootprintPoint>& footprint) const {
 }
 
 SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p,
-                                         const std::vector<int>& ids, std::vector<double>& cost) const {
+                                         Workspace& work) const {
   const SampleSet& samples = surface.samples();
   const double max_tilt = opt.max_tilt_deg * kDeg;
   const auto turn = [&](const Vec3& s) {
@@ -164,12 +147,10 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     const double beta = sense > 0 ? hit.positive : hit.negative;
     return beta <= max_tilt ? beta : kInf;
   };
-  for (size_t k = 0; k < ids.size(); ++k) cost[k] = turn(samples.points[ids[k]]);
+  for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = turn(samples.points[work.ids[k]]);
   SenseOutcome out;
   const PointCost cost_fn = turn;
-  SearchedBasins searched(2.5 * samples.spacing_mm);
-  for (int start : distinct_best(ids, cost, samples, opt.starts_per_search, 2.5 * samples.spacing_mm)) {
-    if (searched.covers(samples.points[start])) continue;
+  for (int start : starts(work)) {
     // Searches near P run about P, in polar coordinates; one that leaves that zone, or enters it,
     // carries on in the other coordinates.
     const Vec2 from = samples.params[start];
@@ -188,7 +169,6 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
       r = search_in_parameters(surface, r.at.param, cost_fn, step_stop_mm, tilt_settle);
       out.evaluations += r.evaluations;
     }
-    searched.add(r.at.p);
     if (!(r.value < kInf)) continue;
     if (r.reached_centre || (r.at.p - p.p).norm() < near_p_mm) {
       out.limit = std::min(out.limit, r.value);  // the search ran into P: its neighbourhood's own limit
@@ -200,7 +180,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   return out;
 }
 
-PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind) const {
+PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind, Workspace& work) const {
   const SampleSet& samples = surface.samples();
   PositionReport report;
   ToolPosition& pos = report.position;
@@ -209,21 +189,17 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind) const {
   pos.axis = Vec3(0, 0, 1);
 
   // 1. Vertical rays from the samples in the shadow; refine the best few on the exact surface.
-  std::vector<int> ids;
-  index.samples_within(xy, cutter.ro + cutter.ri, ids);
-  report.drop_samples = static_cast<int>(ids.size());
+  index.samples_within(xy, cutter.ro + cutter.ri, work.ids);
+  report.drop_samples = static_cast<int>(work.ids.size());
   const auto drop_cost = [&](const Vec3& s) {
     return -touch_height(cutter, (s.head<2>() - xy).norm(), s.z());
   };
-  std::vector<double> cost(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) cost[k] = drop_cost(samples.points[ids[k]]);
+  work.cost.resize(work.ids.size());
+  for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = drop_cost(samples.points[work.ids[k]]);
   double centre_z = -kInf;
   SurfacePoint p;
-  SearchedBasins searched(2.5 * samples.spacing_mm);
-  for (int start : distinct_best(ids, cost, samples, opt.starts_per_search, 2.5 * samples.spacing_mm)) {
-    if (searched.covers(samples.points[start])) continue;
+  for (int start : starts(work)) {
     const SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, drop_settle);
-    searched.add(r.at.p);
     report.evaluations += r.evaluations;
     if (-r.value > centre_z) {
       centre_z = -r.value;
@@ -275,10 +251,10 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind) const {
   }
 
   // 4. Circular rays from every sample the turning tool can reach (all lie within 2 Ro + Ri of O1).
-  index.samples_within(frame.origin.head<2>(), 2 * cutter.ro + cutter.ri, ids);
-  report.circular_samples = static_cast<int>(ids.size());
-  cost.resize(ids.size());
-  SenseOutcome senses[2] = {search_sense(+1, frame, p, ids, cost), search_sense(-1, frame, p, ids, cost)};
+  index.samples_within(frame.origin.head<2>(), 2 * cutter.ro + cutter.ri, work.ids);
+  report.circular_samples = static_cast<int>(work.ids.size());
+  work.cost.resize(work.ids.size());
+  SenseOutcome senses[2] = {search_sense(+1, frame, p, work), search_sense(-1, frame, p, work)};
   // Where the surface is smooth at P its limit is the closed form; the rays' own values near P carry an
   // error of order (P's position error) / r and only stand in where there is no closed form.
   if (smooth_at_p) {

@@ -46,7 +46,6 @@ SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint
                                   const PointCost& cost, double r_min_mm, double r_max_mm, double stop_mm,
                                   double value_tolerance) {
   const ParamDomain d = surface.domain();
-  constexpr double inf = std::numeric_limits<double>::infinity();
   // param = centre + exp(tau) (cos psi, sin psi) * cell: exp(tau) counts cells, each at most cell_mm.
   const double tau_min = std::log(r_min_mm / d.cell_mm), tau_max = std::log(r_max_mm / d.cell_mm);
   const auto param_at = [&](const Vec2& polar) {
@@ -54,11 +53,9 @@ SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint
     return Vec2(centre.param.x() + r * std::cos(polar.y()) * d.cell.x(),
                 centre.param.y() + r * std::sin(polar.y()) * d.cell.y());
   };
-  const auto inside = [&](const Vec2& uv) { return (uv.array() >= d.lo.array()).all() && (uv.array() <= d.hi.array()).all(); };
-  const auto f = [&](const Vec2& polar) {
-    const Vec2 uv = param_at(polar);
-    return inside(uv) ? cost(surface.point(uv)) : inf;
-  };
+  // Polar points beyond the domain's edge are taken to the edge (clamped), so that a minimum on the
+  // edge can be slid along rather than walled in.
+  const auto f = [&](const Vec2& polar) { return cost(surface.point(param_at(polar).cwiseMax(d.lo).cwiseMin(d.hi))); };
   const Vec2 offset = (start - centre.param).cwiseQuotient(d.cell);
   const double r0 = offset.norm();
   const Vec2 polar0(std::clamp(std::log(std::max(r0, 1e-300)), tau_min, tau_max), std::atan2(offset.y(), offset.x()));
