@@ -10,6 +10,7 @@ add_executable(vcrf_tests
   planner/local_tilt_limit_test.cpp
   planner/footprint_test.cpp
   planner/paper_surfaces_test.cpp
+  planner/random_patches_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
   verifier_test.cpp)

@@ -22,4 +22,11 @@ LocalTiltLimit local_tilt_limit(const Cutter& cutter, double lambda_p, double h_
   return {std::max(lambda_p + mu_limit, 0.0), std::max(mu_limit - lambda_p, 0.0)};
 }
 
+LocalTiltLimit flat_face_limit(const Cutter& cutter, double lambda_p) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (cutter.kind != CutterKind::Bullnose) return {inf, inf};
+  constexpr double quarter = std::numbers::pi / 2;
+  return {std::max(lambda_p + quarter, 0.0), std::max(quarter - lambda_p, 0.0)};
+}
+
 }  // namespace vcrf

@@ -29,4 +29,8 @@ struct LocalTiltLimit {
 [[nodiscard]] LocalTiltLimit local_tilt_limit(const Cutter& cutter, double lambda_p, double h_mm, double h_ma,
                                               double h_aa);
 
+/// The part of the limit that holds whatever the surface: a bull-nose's flat faces reaching P
+/// (mu = -pi/2 turning positive, mu = +pi/2 turning negative). None for a torus.
+[[nodiscard]] LocalTiltLimit flat_face_limit(const Cutter& cutter, double lambda_p);
+
 }  // namespace vcrf

@@ -260,6 +260,10 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind, Workspace&
   if (smooth_at_p) {
     senses[0].limit = limit.positive;
     senses[1].limit = limit.negative;
+  } else {
+    const LocalTiltLimit flat = flat_face_limit(cutter, lambda_p);
+    senses[0].limit = std::min(senses[0].limit, flat.positive);
+    senses[1].limit = std::min(senses[1].limit, flat.negative);
   }
   report.evaluations += senses[0].evaluations + senses[1].evaluations;
   report.curvature_limit_positive_deg = limit.positive / kDeg;

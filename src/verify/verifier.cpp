@@ -430,7 +430,7 @@ std::string name_position(const VerifyReport& report, int position) {
 
 std::string mm(double x) {
   char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6f mm", x);
+  std::snprintf(buf, sizeof buf, std::abs(x) < 1e-3 && x != 0 ? "%.3g mm" : "%.6f mm", x);
   return buf;
 }
 

@@ -39,7 +39,7 @@ TEST_P(PaperSurface, PlansWithoutGougeAndFindsTheContacts) {
   EXPECT_EQ(report.gouging, 0);
   EXPECT_EQ(report.cut_positions, 760);
   EXPECT_EQ(report.with_p1, 760);
-  EXPECT_LT(report.worst_gouge_mm, 1e-3);
+  EXPECT_LT(report.worst_gouge_mm, 1e-5) << "far inside the 1 um tolerance: the answers are converged";
   const int two = count[ContactStatus::TwoContacts];
   const int limited = count[ContactStatus::LimitedAtP];
   const bool convex_solid_on_convex_part = c.cutter == CutterKind::Bullnose && std::string(c.surface) == "convex";
