@@ -6,7 +6,7 @@ add_library(vcrf_core
   sampling/sample_neighbours.cpp
   tool/cutter.cpp
   rays/circular_ray.cpp
-  planner/pattern_search.cpp
+  planner/local_search.cpp
   planner/surface_search.cpp
   planner/local_tilt_limit.cpp
   planner/planner.cpp

@@ -9,6 +9,8 @@ add_executable(vcrf_tests
   planner/tilt_closed_form_test.cpp
   planner/local_tilt_limit_test.cpp
   planner/footprint_test.cpp
+  planner/local_search_test.cpp
+  sampling/shadow_index_test.cpp
   planner/paper_surfaces_test.cpp
   planner/random_patches_test.cpp
   io/toolpath_io_test.cpp

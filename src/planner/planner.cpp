@@ -28,8 +28,7 @@ constexpr double kNearP = 0.05;
 /// that tilts the tool's tangent plane at P by theta moves their angles by about theta / r at distance r).
 constexpr double kDropSettle = 1e-13;
 /// Circular rays are not fired from within this distance of P (mm): the closed form's B = |S - O1|^2 - Ri^2
-/// vanishes there and loses digits (relative error ~1e-14 / B). Beyond it the rays' angles are within
-/// O(kExclusion) rad/mm of their limit at P, and the analytic limit covers the rest.
+/// vanishes at P and loses digits near it (relative error ~1e-14 mm^2 / B, with B ~ r^2).
 constexpr double kExclusion = 1e-3;
 /// Radius about P, in sample spacings, inside which circular-ray searches run in polar coordinates
 /// about P: the angles form a cone at P, whose valley a search in (u, v) would crawl down.
@@ -69,23 +68,23 @@ struct Planner::Impl {
   PlanOptions opt;
   ShadowIndex index;
   SampleNeighbours neighbours;
-  double step_stop_mm = 0;  // refinement stops when a step moves less than this on the surface
-  double drop_settle = 0;   // ... or when its moves gain less than this in centre height (mm)
-  double tilt_settle = 0;   // ... or in turn (radians)
-  double exclusion_mm = 0;  // circular rays this close to P are not fired (their closed form degenerates)
-  double near_p_mm = 0;     // a second contact this close to P is P's own limit
-  double polar_zone_mm = 0; // circular-ray searches this close to P run in polar coordinates about P
+  // Refinement stops when a step moves less than step_stop_mm on the surface, or when the last moves
+  // gained less than tilt_settle (radians) in a circular-ray search (kDropSettle for the drop). Steps of a
+  // hundredth of the tolerances leave smooth optima far inside them (errors ~ step^2) and non-smooth
+  // ones (domain edges) within them.
+  double step_stop_mm;
+  double tilt_settle;
+  double polar_zone_mm;  // circular-ray searches this close to P run in polar coordinates about P
 
-  Impl(const PartSurface& s, const Cutter& c, const PlanOptions& o) : surface(s), cutter(c), opt(o), index(s.samples()), neighbours(s.samples()) {
-    // Steps of a hundredth of the tolerances leave the smooth optima far inside them (errors ~ step^2)
-    // and non-smooth ones (domain edges) within them.
-    step_stop_mm = 0.01 * std::min(opt.drop_tolerance_mm, opt.tilt_tolerance_deg * kDeg * cutter.ri);
-    drop_settle = kDropSettle;
-    tilt_settle = 1e-3 * opt.tilt_tolerance_deg * kDeg;
-    exclusion_mm = kExclusion;
-    near_p_mm = kNearP;
-    polar_zone_mm = kPolarZoneSpacings * s.samples().spacing_mm;
-  }
+  Impl(const PartSurface& s, const Cutter& c, const PlanOptions& o)
+      : surface(s),
+        cutter(c),
+        opt(o),
+        index(s.samples()),
+        neighbours(s.samples()),
+        step_stop_mm(0.01 * std::min(o.drop_tolerance_mm, o.tilt_tolerance_deg * kDeg * c.ri)),
+        tilt_settle(1e-3 * o.tilt_tolerance_deg * kDeg),
+        polar_zone_mm(kPolarZoneSpacings * s.samples().spacing_mm) {}
 
   PositionReport plan(const Vec2& xy, PositionKind kind, Workspace& work) const;
   SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, Workspace& work) const;
@@ -142,7 +141,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   const SampleSet& samples = surface.samples();
   const double max_tilt = opt.max_tilt_deg * kDeg;
   const auto turn = [&](const Vec3& s) {
-    if ((s - p.p).squaredNorm() < exclusion_mm * exclusion_mm) return kInf;
+    if ((s - p.p).squaredNorm() < kExclusion * kExclusion) return kInf;
     const CircularRayHit hit = fire_circular_ray(cutter, frame.local(s));
     const double beta = sense > 0 ? hit.positive : hit.negative;
     return beta <= max_tilt ? beta : kInf;
@@ -155,7 +154,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     // carries on in the other coordinates.
     const Vec2 from = samples.params[start];
     const auto around_p = [&](const Vec2& at) {
-      return search_around(surface, p, at, cost_fn, exclusion_mm, polar_zone_mm, step_stop_mm, tilt_settle);
+      return search_around(surface, p, at, cost_fn, kExclusion, polar_zone_mm, step_stop_mm, tilt_settle);
     };
     SurfaceSearchResult r = (samples.points[start] - p.p).norm() < polar_zone_mm
                                 ? around_p(from)
@@ -170,7 +169,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
       out.evaluations += r.evaluations;
     }
     if (!(r.value < kInf)) continue;
-    if (r.reached_centre || (r.at.p - p.p).norm() < near_p_mm) {
+    if (r.reached_centre || (r.at.p - p.p).norm() < kNearP) {
       out.limit = std::min(out.limit, r.value);  // the search ran into P: its neighbourhood's own limit
     } else if (r.value < out.separate) {
       out.separate = r.value;
@@ -199,7 +198,7 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind, Workspace&
   double centre_z = -kInf;
   SurfacePoint p;
   for (int start : starts(work)) {
-    const SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, drop_settle);
+    const SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, kDropSettle);
     report.evaluations += r.evaluations;
     if (-r.value > centre_z) {
       centre_z = -r.value;

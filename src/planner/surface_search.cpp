@@ -4,7 +4,7 @@
 #include <limits>
 #include <numbers>
 
-#include "planner/pattern_search.h"
+#include "planner/local_search.h"
 
 namespace vcrf {
 namespace {

@@ -1,4 +1,4 @@
-#include "planner/pattern_search.h"
+#include "planner/local_search.h"
 
 #include <Eigen/Dense>
 #include <array>
