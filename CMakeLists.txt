@@ -21,6 +21,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(assimp REQUIRED)
 
 add_library(vcrf_warnings INTERFACE)
 target_compile_options(vcrf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -2,6 +2,9 @@ add_executable(vcrf
   vcrf/main.cpp
   vcrf/cli_plan.cpp
   vcrf/cli_verify.cpp
-  vcrf/cli_common.cpp)
-target_include_directories(vcrf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  vcrf/cli_tessellate.cpp
+  vcrf/cli_compare.cpp
+  vcrf/cli_common.cpp
+  vcrf/plan_args.cpp)
+target_include_directories(vcrf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vcrf PRIVATE vcrf::core Boost::program_options vcrf_warnings)

@@ -7,5 +7,5 @@ apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config \
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   libboost-dev libboost-program-options-dev \
-  nlohmann-json3-dev \
+  nlohmann-json3-dev libassimp-dev assimp-testmodels python3 \
   libgtest-dev libgmock-dev

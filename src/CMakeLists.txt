@@ -2,6 +2,8 @@
 add_library(vcrf_core
   surface/bezier_patch.cpp
   surface/patch_surface.cpp
+  surface/mesh_surface.cpp
+  surface/tessellate.cpp
   sampling/shadow_index.cpp
   sampling/sample_neighbours.cpp
   tool/cutter.cpp
@@ -13,9 +15,12 @@ add_library(vcrf_core
   planner/footprint.cpp
   verify/penetration.cpp
   verify/verifier.cpp
+  verify/mesh_verifier.cpp
   io/atomic_file.cpp
   io/surface_io.cpp
   io/toolpath_io.cpp
+  io/mesh_import.cpp
+  io/mesh_export.cpp
 )
 add_library(vcrf::core ALIAS vcrf_core)
 target_include_directories(vcrf_core
@@ -26,4 +31,4 @@ target_include_directories(vcrf_core
     ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vcrf_core
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json vcrf_warnings)
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json assimp::assimp vcrf_warnings)

@@ -4,6 +4,8 @@ include(GoogleTest)
 # Unit tests: one file per algorithm, mirroring src/.
 add_executable(vcrf_tests
   surface/bezier_patch_test.cpp
+  io/mesh_export_test.cpp
+  surface/mesh_surface_test.cpp
   rays/circular_ray_test.cpp
   planner/drop_closed_form_test.cpp
   planner/tilt_closed_form_test.cpp
@@ -23,5 +25,7 @@ gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
 # End to end: the command line, as a user runs it.
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
+add_test(NAME cli_bad_mesh
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mesh.sh)
 add_test(NAME cli_bad_input
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh)

@@ -2,6 +2,10 @@
 
 #include <iostream>
 
+#include "vcrf/mesh_surface.h"
+#include "vcrf/patch_surface.h"
+#include "vcrf/surface_io.h"
+
 namespace vcrf::cli {
 
 Cutter CutterArgs::cutter() const {
@@ -17,6 +21,36 @@ void add_cutter_options(po::options_description& desc, CutterArgs& args) {
        "(solid end mill: torus corner plus a flat bottom of radius Ro)")
       ("ro", po::value(&args.ro)->default_value(args.ro, "6.7"), "major radius Ro, mm (tool axis to insert centre)")
       ("ri", po::value(&args.ri)->default_value(args.ri, "6.0"), "minor radius Ri, mm (the insert)");
+}
+
+void add_mesh_options(po::options_description& desc, MeshImportOptions& options) {
+  desc.add_options()
+      ("scale", po::value(&options.scale)->default_value(options.scale),
+       "mesh parts: multiply coordinates by this to get mm (25.4 for inches, 1000 for metres)")
+      ("mesh-index", po::value(&options.mesh_index)->default_value(options.mesh_index),
+       "mesh parts: which mesh of a multi-mesh file, from 0 (-1 joins them all)");
+}
+
+Part load_part(const std::string& spec, const MeshImportOptions& options, bool quiet) {
+  Part part;
+  if (is_mesh_file(spec)) {
+    ImportedMesh imported = import_mesh(spec, options);
+    if (!quiet)
+      for (const std::string& w : imported.warnings) std::cerr << "vcrf: warning: " << spec << ": " << w << "\n";
+    part.name = spec;
+    part.mesh = std::move(imported.mesh);
+    return part;
+  }
+  NamedSurface named = load_surface(spec);
+  part.name = named.name;
+  part.built_in = named.built_in;
+  part.patch = std::move(named.patch);
+  return part;
+}
+
+std::unique_ptr<PartSurface> part_surface(const Part& part, double spacing_mm) {
+  if (part.mesh) return std::make_unique<MeshSurface>(*part.mesh, spacing_mm);
+  return std::make_unique<PatchSurface>(*part.patch, spacing_mm);
 }
 
 bool parse_or_help(const std::vector<std::string>& args, const po::options_description& desc,

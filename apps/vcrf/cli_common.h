@@ -2,10 +2,16 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "vcrf/bezier_patch.h"
 #include "vcrf/cutter.h"
+#include "vcrf/mesh_import.h"
+#include "vcrf/part_surface.h"
+#include "vcrf/triangle_mesh.h"
 
 namespace vcrf::cli {
 
@@ -22,6 +28,23 @@ struct CutterArgs {
   double ri = 6.0;
   [[nodiscard]] Cutter cutter() const;  // @throw InputError
 };
+
+/// A part named on the command line: a built-in surface, a Bézier JSON file or a mesh file.
+struct Part {
+  std::string name;
+  bool built_in = false;
+  std::optional<BezierPatch> patch;  ///< set for Bézier parts
+  std::optional<TriangleMesh> mesh;  ///< set for mesh parts
+};
+
+/// Adds --scale and --mesh-index.
+void add_mesh_options(po::options_description& desc, MeshImportOptions& options);
+
+/// Loads `spec`; prints the import's warnings to stderr unless `quiet`. @throw InputError
+[[nodiscard]] Part load_part(const std::string& spec, const MeshImportOptions& options, bool quiet);
+
+/// The part as the planner's surface, sampled `spacing_mm` apart.
+[[nodiscard]] std::unique_ptr<PartSurface> part_surface(const Part& part, double spacing_mm);
 
 /// Adds --cutter, --ro, --ri.
 void add_cutter_options(po::options_description& desc, CutterArgs& args);

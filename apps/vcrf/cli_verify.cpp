@@ -3,7 +3,6 @@
 
 #include "cli_common.h"
 #include "commands.h"
-#include "vcrf/surface_io.h"
 #include "vcrf/toolpath_io.h"
 #include "vcrf/verifier.h"
 
@@ -23,11 +22,14 @@ gouges deeper than the tolerance or a contact is off by more than it.)";
 int run_verify(const std::vector<std::string>& args) {
   std::string toolpath_file, surface_spec = "convex";
   CutterArgs cutter_args;
+  MeshImportOptions mesh_opt;
   VerifyOptions opt;
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("toolpath", po::value(&toolpath_file)->required(), "toolpath file (CSV or JSON) to check")
-      ("surface", po::value(&surface_spec)->default_value(surface_spec), "built-in surface name or Bézier JSON file");
+      ("surface", po::value(&surface_spec)->default_value(surface_spec),
+       "built-in surface name, Bézier JSON file, or mesh file (checked on its triangles)");
+  add_mesh_options(desc, mesh_opt);
   add_cutter_options(desc, cutter_args);
   desc.add_options()
       ("tolerance", po::value(&opt.tolerance_mm)->default_value(opt.tolerance_mm), "largest gouge and contact error accepted, mm")
@@ -37,9 +39,10 @@ int run_verify(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const Cutter cutter = cutter_args.cutter();
-  const NamedSurface surface = load_surface(surface_spec);
+  const Part part = load_part(surface_spec, mesh_opt, vm.count("quiet") > 0);
   const Toolpath path = read_toolpath(toolpath_file);
-  const VerifyReport report = verify_toolpath(path, surface.patch, cutter, opt);
+  const VerifyReport report =
+      part.mesh ? verify_toolpath(path, *part.mesh, cutter, opt) : verify_toolpath(path, *part.patch, cutter, opt);
   if (vm.count("quiet")) std::cout << (report.passed ? "PASS" : "FAIL") << "\n";
   else std::cout << format_verify_report(report, opt);
   return report.passed ? kExitOk : kExitCheckFailed;

@@ -8,5 +8,7 @@ namespace vcrf::cli {
 
 int run_plan(const std::vector<std::string>& args);
 int run_verify(const std::vector<std::string>& args);
+int run_tessellate(const std::vector<std::string>& args);
+int run_compare(const std::vector<std::string>& args);
 
 }  // namespace vcrf::cli

@@ -14,6 +14,8 @@ constexpr const char* kUsage = R"(vcrf - two-contact tool positioning for 5-axis
 Usage:
   vcrf plan   [options]   plan a toolpath on a surface (default: the paper's convex surface)
   vcrf verify [options]   check a toolpath against a surface and cutter, independently of the planner
+  vcrf tessellate [opts]  write a Bézier surface as a triangle mesh (STL binary or ASCII, OBJ)
+  vcrf compare [options]  plan one footprint on two or more surfaces and tabulate the differences
   vcrf --help | vcrf COMMAND --help
 
 Exit codes: 0 success, 1 verification failed, 2 bad input.)";
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
   try {
     if (command == "plan") return run_plan(args);
     if (command == "verify") return run_verify(args);
+    if (command == "tessellate") return run_tessellate(args);
+    if (command == "compare") return run_compare(args);
     std::cerr << "vcrf: unknown command '" << command << "' (try vcrf --help)\n";
     return kExitBadInput;
   } catch (const vcrf::InputError& e) {

@@ -51,6 +51,14 @@ class PartSurface {
 
   /// Shape at a parameter, where the surface is smooth there.
   [[nodiscard]] virtual std::optional<LocalShape> local_shape(const Vec2& param) const = 0;
+
+  /// Where a cost is not smooth (on a mesh its minima sit on facets, edges or vertices, and a search in
+  /// the parameters stalls on creases), improves a local search's result `at` on the surface's own
+  /// elements until steps move less than `stop_mm`. Smooth surfaces return `at` as it is.
+  [[nodiscard]] virtual SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm) const {
+    (void)cost, (void)stop_mm;
+    return at;
+  }
 };
 
 }  // namespace vcrf

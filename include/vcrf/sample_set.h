@@ -13,7 +13,10 @@ namespace vcrf {
 struct SampleSet {
   std::vector<Vec3> points;
   std::vector<Vec3> normals;  ///< unit, on the side the tool comes from (z >= 0)
-  std::vector<Vec2> params;   ///< where each sample came from: (u, v) on a patch
+  std::vector<Vec2> params;   ///< each sample's domain parameter: (u, v) on a patch, (x, y) on a mesh
+  /// Where each mesh sample lies: its triangle and barycentric coordinates (empty for patches).
+  std::vector<int> source_triangles;
+  std::vector<Vec3> source_barycentric;
   /// Triangles over the samples (indices into points): the cells of a patch grid, two per cell.
   /// The shadow index is built over them, so a sample set of a mesh can use the mesh's own faces.
   std::vector<std::array<int, 3>> triangles;

@@ -10,6 +10,7 @@
 #include "vcrf/cutter.h"
 #include "vcrf/geometry.h"
 #include "vcrf/toolpath.h"
+#include "vcrf/triangle_mesh.h"
 
 namespace vcrf {
 
@@ -56,6 +57,16 @@ struct VerifyReport {
 /// @throw InputError for an invalid cutter or options, or a position whose axis is not unit or whose
 /// values are not finite.
 [[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
+                                           const VerifyOptions& options = {});
+
+/// The same checks against a triangle mesh, exactly on its triangles: the triangles meeting the cube
+/// of half-side Ro + Ri around C are sampled at options.sample_spacing_mm on a barycentric grid and
+/// their deepest samples refined by a local search on the triangle (edges and corners included); p1
+/// and p2 are measured to the mesh by the exact point-triangle distance. Same report and semantics;
+/// its grid_u is the number of triangles and grid_v is 0 (there is no parameter grid).
+/// @throw InputError as above, and for a mesh without triangles, with a non-finite vertex or with a
+/// vertex index out of range.
+[[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, const Cutter& cutter,
                                            const VerifyOptions& options = {});
 
 /// One screen of text: the verdict, the counts, the worst gouge and the worst contact with their

@@ -33,6 +33,13 @@ constexpr double kExclusion = 1e-3;
 /// Radius about P, in sample spacings, inside which circular-ray searches run in polar coordinates
 /// about P: the angles form a cone at P, whose valley a search in (u, v) would crawl down.
 constexpr double kPolarZoneSpacings = 3;
+/// Discrete minima offered per circular-ray search, as a multiple of the searches spent on them.
+constexpr int kStartsOffered = 4;
+/// The polar grid about P: radii (log-spaced from kNearP to the polar zone) x directions, and how many of
+/// its discrete minima start searches.
+constexpr int kPolarRadii = 8;
+constexpr int kPolarAngles = 48;
+constexpr int kPolarStarts = 2;
 
 /// Orthonormal frame of the pivot: e horizontal from the tool axis towards P, t the tool axis, a = e x t.
 struct PivotFrame {
@@ -89,8 +96,8 @@ struct Planner::Impl {
   PositionReport plan(const Vec2& xy, PositionKind kind, Workspace& work) const;
   SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, Workspace& work) const;
   /// Starts for local searches: the discrete local minima of work.cost over work.ids, best first.
-  std::vector<int> starts(Workspace& work) const {
-    return discrete_local_minima(work.ids, work.cost, neighbours, work.by_sample, opt.starts_per_search);
+  std::vector<int> starts(Workspace& work, int count) const {
+    return discrete_local_minima(work.ids, work.cost, neighbours, work.by_sample, count);
   }
 };
 
@@ -149,16 +156,28 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = turn(samples.points[work.ids[k]]);
   SenseOutcome out;
   const PointCost cost_fn = turn;
-  for (int start : starts(work)) {
+  // Starts whose basin an earlier search already ended in are skipped, so that the searches spent are
+  // on distinct basins; ends in P's neighbourhood do not count, P's cone spans many basins' starts.
+  std::vector<Vec3> ends;
+  // P's neighbourhood is scanned on a polar grid of its own, whatever the samples there say.
+  std::vector<std::pair<Vec2, bool>> from_list;  // (parameter, start in polar coordinates about P)
+  for (const Vec2& uv : polar_starts(surface, p, cost_fn, kNearP, polar_zone_mm, kPolarRadii, kPolarAngles, kPolarStarts))
+    from_list.emplace_back(uv, true);
+  for (int start : starts(work, kStartsOffered * opt.starts_per_search))
+    from_list.emplace_back(samples.params[start], (samples.points[start] - p.p).norm() < polar_zone_mm);
+  int searches = 0;
+  for (const auto& [from, polar] : from_list) {
+    if (searches == opt.starts_per_search + kPolarStarts) break;
+    const Vec3 s0 = surface.point(from);
+    if (std::any_of(ends.begin(), ends.end(), [&](const Vec3& e) { return (e - s0).norm() < samples.spacing_mm; })) continue;
+    ++searches;
     // Searches near P run about P, in polar coordinates; one that leaves that zone, or enters it,
     // carries on in the other coordinates.
-    const Vec2 from = samples.params[start];
     const auto around_p = [&](const Vec2& at) {
       return search_around(surface, p, at, cost_fn, kExclusion, polar_zone_mm, step_stop_mm, tilt_settle);
     };
-    SurfaceSearchResult r = (samples.points[start] - p.p).norm() < polar_zone_mm
-                                ? around_p(from)
-                                : search_in_parameters(surface, from, cost_fn, step_stop_mm, tilt_settle, p.p, polar_zone_mm);
+    SurfaceSearchResult r = polar ? around_p(from)
+                                  : search_in_parameters(surface, from, cost_fn, step_stop_mm, tilt_settle, p.p, polar_zone_mm);
     out.evaluations += r.evaluations;
     if (r.entered_zone) {
       r = around_p(r.at.param);
@@ -168,7 +187,12 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
       r = search_in_parameters(surface, r.at.param, cost_fn, step_stop_mm, tilt_settle);
       out.evaluations += r.evaluations;
     }
+    if (!r.reached_centre) {
+      r.at = surface.polish(r.at, cost_fn, step_stop_mm);
+      r.value = turn(r.at.p);
+    }
     if (!(r.value < kInf)) continue;
+    if ((r.at.p - p.p).norm() >= polar_zone_mm) ends.push_back(r.at.p);
     if (r.reached_centre || (r.at.p - p.p).norm() < kNearP) {
       out.limit = std::min(out.limit, r.value);  // the search ran into P: its neighbourhood's own limit
     } else if (r.value < out.separate) {
@@ -197,9 +221,11 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind, Workspace&
   for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = drop_cost(samples.points[work.ids[k]]);
   double centre_z = -kInf;
   SurfacePoint p;
-  for (int start : starts(work)) {
-    const SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, kDropSettle);
+  for (int start : starts(work, opt.starts_per_search)) {
+    SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, kDropSettle);
     report.evaluations += r.evaluations;
+    r.at = surface.polish(r.at, drop_cost, step_stop_mm);
+    r.value = drop_cost(r.at.p);
     if (-r.value > centre_z) {
       centre_z = -r.value;
       p = r.at;

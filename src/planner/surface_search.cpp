@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <algorithm>
 
 #include "planner/local_search.h"
 
@@ -39,6 +40,50 @@ SurfaceSearchResult search_in_parameters(const PartSurface& surface, const Vec2&
   out.value = r.value;
   out.evaluations = r.evaluations;
   out.entered_zone = r.aborted;
+  return out;
+}
+
+namespace {
+
+/// param = centre + exp(tau) (cos psi, sin psi) * cell: exp(tau) counts cells, each at most cell_mm.
+Vec2 polar_param(const ParamDomain& d, const SurfacePoint& centre, double tau, double psi) {
+  const double r = std::exp(tau);
+  return Vec2(centre.param.x() + r * std::cos(psi) * d.cell.x(), centre.param.y() + r * std::sin(psi) * d.cell.y());
+}
+
+}  // namespace
+
+std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& centre, const PointCost& cost,
+                               double r_min_mm, double r_max_mm, int radii, int angles, int count) {
+  const ParamDomain d = surface.domain();
+  const double tau_min = std::log(r_min_mm / d.cell_mm), tau_max = std::log(r_max_mm / d.cell_mm);
+  std::vector<double> value(static_cast<size_t>(radii) * angles);
+  std::vector<Vec2> param(value.size());
+  for (int i = 0; i < radii; ++i)
+    for (int j = 0; j < angles; ++j) {
+      const double tau = tau_min + (tau_max - tau_min) * i / std::max(radii - 1, 1);
+      const Vec2 uv = polar_param(d, centre, tau, 2 * std::numbers::pi * j / angles).cwiseMax(d.lo).cwiseMin(d.hi);
+      param[i * angles + j] = uv;
+      value[i * angles + j] = cost(surface.point(uv));
+    }
+  std::vector<std::pair<double, int>> minima;
+  for (int i = 0; i < radii; ++i)
+    for (int j = 0; j < angles; ++j) {
+      const double v = value[i * angles + j];
+      if (!std::isfinite(v)) continue;
+      bool lowest = true;
+      for (int di = -1; di <= 1 && lowest; ++di)
+        for (int dj = -1; dj <= 1 && lowest; ++dj) {
+          const int ii = i + di, jj = (j + dj + angles) % angles;
+          if ((di == 0 && dj == 0) || ii < 0 || ii >= radii) continue;
+          const double w = value[ii * angles + jj];
+          lowest = v < w || (v == w && i * angles + j < ii * angles + jj);
+        }
+      if (lowest) minima.emplace_back(v, i * angles + j);
+    }
+  std::sort(minima.begin(), minima.end());
+  std::vector<Vec2> out;
+  for (int k = 0; k < std::min(count, static_cast<int>(minima.size())); ++k) out.push_back(param[minima[k].second]);
   return out;
 }
 

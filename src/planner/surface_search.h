@@ -3,6 +3,8 @@
 // about the first contact P) become smooth and their valley towards the point a straight line.
 #pragma once
 
+#include <vector>
+
 #include "vcrf/part_surface.h"
 
 namespace vcrf {
@@ -30,5 +32,12 @@ struct SurfaceSearchResult {
 [[nodiscard]] SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint& centre,
                                                 const Vec2& start, const PointCost& cost, double r_min_mm,
                                                 double r_max_mm, double stop_mm, double value_tolerance);
+
+/// Starts for search_around: `cost` on a polar grid about `centre` (radii log-spaced from r_min_mm to
+/// r_max_mm, `angles` directions), and the parameters of its `count` lowest discrete local minima (ring
+/// neighbours wrap round). Near a first contact on a mesh the costs run in narrow radial valleys that a
+/// grid of samples straddles; a polar grid lies along them.
+[[nodiscard]] std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& centre, const PointCost& cost,
+                                             double r_min_mm, double r_max_mm, int radii, int angles, int count);
 
 }  // namespace vcrf

@@ -1,0 +1,122 @@
+// vcrf compare: the same footprint planned on a reference part and on others (typically meshes of it
+// at several resolutions); per-position differences in drop, tilt and contacts, as a table on screen
+// and as CSV.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "io/atomic_file.h"
+#include "plan_args.h"
+#include "vcrf/error.h"
+
+namespace vcrf::cli {
+namespace {
+
+constexpr const char* kUsage = R"(Usage: vcrf compare --surface REFERENCE --with OTHER [--with OTHER ...] [--csv FILE]
+                    [--cutter torus|bullnose] [--ro MM] [--ri MM] [footprint and accuracy options]
+
+Plans the reference's footprint (the paper's for a built-in surface, else its XY bounds) on the
+reference and on every --with part (a Bézier surface, or a mesh in any format assimp reads), and
+reports how far each result is from the reference's: drop, tilt, first and second contacts. For
+meshes the table gives the mean edge length and the observed order of convergence between
+consecutive --with parts (2 for a difference that shrinks quadratically with the spacing).)";
+
+/// Mean edge length of a mesh, mm (0 for a patch).
+double mean_edge(const Part& part) {
+  if (!part.mesh) return 0;
+  double sum = 0;
+  long n = 0;
+  for (const auto& t : part.mesh->triangles)
+    for (int k = 0; k < 3; ++k, ++n) sum += (part.mesh->vertices[t[k]] - part.mesh->vertices[t[(k + 1) % 3]]).norm();
+  return n > 0 ? sum / n : 0;
+}
+
+struct Stat {
+  double max = 0, sum = 0;
+  int n = 0;
+  void add(double v) { max = std::max(max, v), sum += v, ++n; }
+  [[nodiscard]] double mean() const { return n > 0 ? sum / n : 0; }
+};
+
+struct Differences {
+  Stat drop, tilt, p1, p2;
+  int status_changes = 0;
+};
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+}  // namespace
+
+int run_compare(const std::vector<std::string>& args) {
+  std::string reference_spec = "convex", csv_file;
+  std::vector<std::string> others;
+  CutterArgs cutter_args;
+  MeshImportOptions mesh_opt;
+  PlanArgs plan_args;
+  po::options_description desc("Options");
+  desc.add_options()("help,h", "show this help")
+      ("surface", po::value(&reference_spec)->default_value(reference_spec), "the reference part")
+      ("with", po::value(&others)->required(), "a part to compare with the reference (repeatable)")
+      ("csv", po::value(&csv_file), "write the per-position differences to this CSV file");
+  add_mesh_options(desc, mesh_opt);
+  add_cutter_options(desc, cutter_args);
+  add_plan_options(desc, plan_args);
+  po::variables_map vm;
+  if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
+  const Cutter cutter = cutter_args.cutter();
+
+  const Part reference = load_part(reference_spec, mesh_opt, false);
+  const auto reference_surface = part_surface(reference, plan_args.sample_spacing_mm);
+  const auto footprint = resolve_footprint(vm, plan_args, reference.built_in, reference_surface->bounds());
+  const Toolpath ref_path = Planner(*reference_surface, cutter, plan_args.options).plan(footprint);
+
+  std::string csv = "input,pass,index,fx,fy,d_drop,d_tilt_deg,d_p1,d_p2,status_reference,status_input\n";
+  std::printf("vcrf compare: reference %s, %s cutter Ro = %g mm, Ri = %g mm, %zu footprint points\n\n",
+              reference.name.c_str(), std::string(to_string(cutter.kind)).c_str(), cutter.ro, cutter.ri, footprint.size());
+  std::printf("%-34s %10s %10s %10s %10s %10s %10s %10s %8s %6s %8s\n", "input", "edge mm", "drop max", "drop mean",
+              "tilt max", "tilt mean", "p1 max", "p2 max", "status", "order", "time s");
+  double previous_edge = 0, previous_drop = 0;
+  for (const std::string& spec : others) {
+    const Part part = load_part(spec, mesh_opt, false);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto surface = part_surface(part, plan_args.sample_spacing_mm);
+    const Toolpath path = Planner(*surface, cutter, plan_args.options).plan(footprint);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    Differences d;
+    for (size_t k = 0; k < footprint.size(); ++k) {
+      const ToolPosition &a = ref_path.positions[k], &b = path.positions[k];
+      if (a.kind != PositionKind::Cut || !a.p1 || !b.p1) continue;
+      const double dd = std::abs(a.drop_z - b.drop_z), dt = std::abs(a.tilt_deg - b.tilt_deg);
+      const double d1 = (*a.p1 - *b.p1).norm();
+      const double d2 = a.p2 && b.p2 ? (*a.p2 - *b.p2).norm() : NAN;
+      d.drop.add(dd), d.tilt.add(dt), d.p1.add(d1);
+      if (!std::isnan(d2)) d.p2.add(d2);
+      if (a.status != b.status) ++d.status_changes;
+      csv += spec + "," + std::to_string(a.pass) + "," + std::to_string(a.index) + "," + fmt(a.footprint.x()) + "," +
+             fmt(a.footprint.y()) + "," + fmt(dd) + "," + fmt(dt) + "," + fmt(d1) + "," +
+             (std::isnan(d2) ? std::string() : fmt(d2)) + "," + std::string(to_string(a.status)) + "," +
+             std::string(to_string(b.status)) + "\n";
+    }
+    const double edge = mean_edge(part);
+    std::string order = "-";
+    if (previous_edge > 0 && edge > 0 && previous_drop > 0 && d.drop.max > 0 && previous_edge != edge)
+      order = fmt(std::log(previous_drop / d.drop.max) / std::log(previous_edge / edge));
+    std::printf("%-34s %10s %10s %10s %10s %10s %10s %10s %8d %6s %8.2f\n", spec.c_str(), edge > 0 ? fmt(edge).c_str() : "patch",
+                fmt(d.drop.max).c_str(), fmt(d.drop.mean()).c_str(), fmt(d.tilt.max).c_str(), fmt(d.tilt.mean()).c_str(),
+                fmt(d.p1.max).c_str(), fmt(d.p2.max).c_str(), d.status_changes, order.c_str(), seconds);
+    previous_edge = edge, previous_drop = d.drop.max;
+  }
+  std::printf("\n(drop and contacts in mm, tilt in degrees; status: positions whose contact status differs;\n"
+              " order: log(previous drop max / drop max) / log(previous edge / edge))\n");
+  if (!csv_file.empty()) write_file_atomically(csv_file, csv);
+  return kExitOk;
+}
+
+}  // namespace vcrf::cli

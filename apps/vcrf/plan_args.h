@@ -1,0 +1,30 @@
+// The planning options shared by `vcrf plan` and `vcrf compare`: footprint, accuracy, tilt choice.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli_common.h"
+#include "vcrf/footprint.h"
+#include "vcrf/planner.h"
+
+namespace vcrf::cli {
+
+struct PlanArgs {
+  PlanOptions options;
+  FootprintSpec footprint = paper_footprint();
+  double sample_spacing_mm = 1.0;
+  std::string sense = "smaller";
+  std::string pass_direction = "y";
+};
+
+/// Adds the footprint, accuracy and tilt options.
+void add_plan_options(po::options_description& desc, PlanArgs& args);
+
+/// The footprint to plan: the paper's for a built-in surface, else the part's XY bounds with the
+/// paper's steps, then the extents given on the command line. Also settles args.options.sense.
+/// @throw InputError for bad values (footprint problems surface in make_footprint).
+[[nodiscard]] std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanArgs& args,
+                                                            bool built_in, const Box3& part_bounds);
+
+}  // namespace vcrf::cli

@@ -1,0 +1,48 @@
+// A triangle mesh as a part surface: the mesh's upper envelope seen from +z, a height field over its
+// XY bounds. The domain parameter is (x, y); a point is the highest hit of the vertical line there
+// (CGAL AABB tree, behind a pimpl). Samples lie on a regular XY grid, each on the mesh, with the
+// triangle it lies on and its barycentric coordinates, and at the mesh's vertices; refinement moves on
+// the triangles themselves,
+// across facets, edges and vertices, so results converge to the exact contact with the mesh.
+#pragma once
+
+#include <memory>
+
+#include "vcrf/part_surface.h"
+#include "vcrf/triangle_mesh.h"
+
+namespace vcrf {
+
+class MeshSurface final : public PartSurface {
+ public:
+  /// @throw InputError for an empty mesh or a spacing that is not a positive finite number.
+  MeshSurface(TriangleMesh mesh, double spacing_mm);
+  ~MeshSurface() override;
+
+  [[nodiscard]] const SampleSet& samples() const override { return samples_; }
+  [[nodiscard]] Box3 bounds() const override { return bounds_; }
+  [[nodiscard]] ParamDomain domain() const override { return domain_; }
+  /// The highest point of the mesh above (x, y); z = -infinity where there is none (a hole, or off
+  /// the mesh), which every planner cost treats as no surface.
+  [[nodiscard]] Vec3 point(const Vec2& xy) const override;
+  /// Meshes are not smooth: the planner takes P's limit from the rays.
+  [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2&) const override { return std::nullopt; }
+
+  /// Descends over the triangles near `at`: every vertex, the minimum along every edge and inside every
+  /// facet within about one edge length, moving to the best and repeating until nothing improves.
+  [[nodiscard]] SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm) const override;
+
+  [[nodiscard]] const TriangleMesh& mesh() const { return mesh_; }
+
+ private:
+  struct Tree;
+  void add_vertex_samples();
+  TriangleMesh mesh_;
+  std::unique_ptr<Tree> tree_;
+  SampleSet samples_;
+  Box3 bounds_;
+  ParamDomain domain_;
+  double typical_edge_mm_ = 0;  // median edge length: the reach of one polishing round
+};
+
+}  // namespace vcrf

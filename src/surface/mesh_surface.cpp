@@ -1,0 +1,225 @@
+#include "vcrf/mesh_surface.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/local_search.h"
+
+#include "vcrf/error.h"
+
+namespace vcrf {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Triangle = Kernel::Triangle_3;
+using TriangleIterator = std::vector<Triangle>::const_iterator;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
+using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+/// Largest sample grid, per direction: keeps a mistyped spacing from eating memory.
+constexpr int kMaxSamplesPerDirection = 20001;
+
+Kernel::Point_3 to_cgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+}  // namespace
+
+struct MeshSurface::Tree {
+  std::vector<Triangle> triangles;
+  AabbTree tree;
+  double z_start = 0;  // vertical rays start above the whole mesh
+
+  /// Highest hit of the vertical line through (x, y), and the triangle hit.
+  [[nodiscard]] std::optional<std::pair<Vec3, int>> top(double x, double y) const {
+    const Kernel::Ray_3 ray(Kernel::Point_3(x, y, z_start), Kernel::Direction_3(0, 0, -1));
+    const auto hit = tree.first_intersection(ray);
+    if (!hit) return std::nullopt;
+    const Kernel::Point_3* p = boost::get<Kernel::Point_3>(&hit->first);
+    const int triangle = static_cast<int>(hit->second - triangles.cbegin());
+    if (p == nullptr) {
+      // The ray runs along a vertical triangle: its highest point on the line is its top vertex there.
+      const auto* s = boost::get<Kernel::Segment_3>(&hit->first);
+      if (s == nullptr) return std::nullopt;
+      const Kernel::Point_3& q = s->source().z() > s->target().z() ? s->source() : s->target();
+      return std::pair{Vec3(q.x(), q.y(), q.z()), triangle};
+    }
+    return std::pair{Vec3(p->x(), p->y(), p->z()), triangle};
+  }
+};
+
+MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move(mesh)), tree_(std::make_unique<Tree>()) {
+  if (mesh_.triangles.empty()) throw InputError("the mesh has no triangles");
+  if (!(spacing_mm > 0) || !std::isfinite(spacing_mm))
+    throw InputError("sample spacing must be a positive number of mm, got " + std::to_string(spacing_mm));
+  const Box3 box = mesh_.bounds();
+  tree_->triangles.reserve(mesh_.triangles.size());
+  for (const auto& t : mesh_.triangles)
+    tree_->triangles.emplace_back(to_cgal(mesh_.vertices[t[0]]), to_cgal(mesh_.vertices[t[1]]),
+                                  to_cgal(mesh_.vertices[t[2]]));
+  tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
+  tree_->tree.build();
+  tree_->tree.accelerate_distance_queries();
+  tree_->z_start = box.max.z() + 1 + std::abs(box.max.z()) * 1e-6;
+
+  const Vec2 lo = box.min.head<2>(), hi = box.max.head<2>();
+  const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(spacing_mm));
+  const int nx = std::min(kMaxSamplesPerDirection, static_cast<int>(std::ceil(size.x() / spacing_mm)) + 1);
+  const int ny = std::min(kMaxSamplesPerDirection, static_cast<int>(std::ceil(size.y() / spacing_mm)) + 1);
+  const Vec2 cell(size.x() / (nx - 1), size.y() / (ny - 1));
+  // Grid index of every node; -1 where the vertical line misses the mesh.
+  std::vector<int> node(static_cast<size_t>(nx) * ny, -1);
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      const Vec2 xy = (lo + Vec2(i * cell.x(), j * cell.y())).cwiseMin(hi);
+      const auto hit = tree_->top(xy.x(), xy.y());
+      if (!hit) continue;
+      node[static_cast<size_t>(i) * ny + j] = samples_.size();
+      const auto& t = mesh_.triangles[hit->second];
+      const Vec3 a = mesh_.vertices[t[0]], b = mesh_.vertices[t[1]], c = mesh_.vertices[t[2]];
+      Vec3 n = (b - a).cross(c - a).normalized();
+      if (n.z() < 0) n = -n;
+      // Barycentric coordinates of the hit in its triangle, from areas in the triangle's plane.
+      const Vec3 p = hit->first;
+      const double area = (b - a).cross(c - a).dot(n);
+      const Vec3 bary((c - b).cross(p - b).dot(n) / area, (a - c).cross(p - c).dot(n) / area,
+                      (b - a).cross(p - a).dot(n) / area);
+      samples_.points.push_back(p);
+      samples_.normals.push_back(n);
+      samples_.params.push_back(xy);
+      samples_.source_triangles.push_back(hit->second);
+      samples_.source_barycentric.push_back(bary.cwiseAbs());
+      bounds_.extend(p);
+    }
+  }
+  if (samples_.size() == 0) throw InputError("the mesh has no point visible from above");
+  for (int i = 0; i + 1 < nx; ++i)
+    for (int j = 0; j + 1 < ny; ++j) {
+      const int a = node[static_cast<size_t>(i) * ny + j], b = node[static_cast<size_t>(i + 1) * ny + j];
+      const int c = node[static_cast<size_t>(i + 1) * ny + j + 1], d = node[static_cast<size_t>(i) * ny + j + 1];
+      if (a >= 0 && b >= 0 && c >= 0) samples_.triangles.push_back({a, b, c});
+      if (a >= 0 && c >= 0 && d >= 0) samples_.triangles.push_back({a, c, d});
+    }
+  add_vertex_samples();
+  samples_.spacing_mm = std::max(cell.x(), cell.y());
+  // One cell step in (x, y) moves at most its diagonal horizontally; steep facets make it longer on the
+  // surface, which only makes the refinement's stopping rule more careful than asked.
+  domain_ = ParamDomain{lo, hi, cell, cell.norm()};
+  std::vector<double> edges;
+  for (size_t k = 0; k < mesh_.triangles.size(); k += std::max<size_t>(1, mesh_.triangles.size() / 4096)) {
+    const auto& t = mesh_.triangles[k];
+    edges.push_back((mesh_.vertices[t[0]] - mesh_.vertices[t[1]]).norm());
+  }
+  std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
+  typical_edge_mm_ = edges[edges.size() / 2];
+}
+
+namespace {
+
+/// The minimum of f on [0, 1]: nine samples, then golden-section search about the best, to `tol`.
+template <class F>
+std::pair<double, double> minimize_on_unit_interval(F f, double tol) {
+  constexpr int kSeeds = 9;
+  double best_t = 0, best_v = f(0.0);
+  for (int k = 1; k <= kSeeds; ++k) {
+    const double t = double(k) / kSeeds, v = f(t);
+    if (v < best_v) best_v = v, best_t = t;
+  }
+  double a = std::max(0.0, best_t - 1.0 / kSeeds), b = std::min(1.0, best_t + 1.0 / kSeeds);
+  constexpr double g = 0.6180339887498949;
+  double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
+  while (b - a > tol) {
+    if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
+    else a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
+  }
+  const double t = fc < fd ? c : d, v = std::min(fc, fd);
+  return v < best_v ? std::pair{t, v} : std::pair{best_t, best_v};
+}
+
+}  // namespace
+
+SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, double stop_mm) const {
+  constexpr int kMaxRounds = 64;
+  Vec3 best = at.p;
+  double best_v = cost(best);
+  std::vector<AabbTree::Primitive_id> near;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const double r = 1.5 * typical_edge_mm_;
+    const Kernel::Iso_cuboid_3 box(best.x() - r, best.y() - r, best.z() - r, best.x() + r, best.y() + r, best.z() + r);
+    near.clear();
+    tree_->tree.all_intersected_primitives(box, std::back_inserter(near));
+    Vec3 round_best = best;
+    double round_v = best_v;
+    const auto offer = [&](const Vec3& q) {
+      const double v = cost(q);
+      if (v < round_v) round_v = v, round_best = q;
+    };
+    for (const auto& id : near) {
+      const auto& t = mesh_.triangles[static_cast<size_t>(id - tree_->triangles.cbegin())];
+      const Vec3 &a = mesh_.vertices[t[0]], &b = mesh_.vertices[t[1]], &c = mesh_.vertices[t[2]];
+      offer(a), offer(b), offer(c);
+      for (const auto& [p, q] : {std::pair{&a, &b}, std::pair{&b, &c}, std::pair{&c, &a}}) {
+        const double tol = stop_mm / std::max((*q - *p).norm(), stop_mm);
+        const auto [s, v] = minimize_on_unit_interval([&](double u) { return cost(*p + u * (*q - *p)); }, tol);
+        if (v < round_v) round_v = v, round_best = *p + s * (*q - *p);
+      }
+      // Inside the facet, in barycentric coordinates (s, t) with s, t >= 0, s + t <= 1.
+      LocalSearchOptions opt;
+      opt.step = Vec2(0.25, 0.25);
+      opt.stop_fraction = stop_mm / (4 * std::max((b - a).norm(), (c - a).norm()));
+      const auto on_facet = [&](const Vec2& st) {
+        return st.x() + st.y() > 1 ? std::numeric_limits<double>::infinity() : cost(a + st.x() * (b - a) + st.y() * (c - a));
+      };
+      const LocalSearchResult in = local_minimize(on_facet, Vec2(1.0 / 3, 1.0 / 3), opt);
+      if (in.value < round_v) round_v = in.value, round_best = a + in.x.x() * (b - a) + in.x.y() * (c - a);
+    }
+    if (!(round_v < best_v)) break;
+    const bool moved_far = (round_best - best).norm() > stop_mm;
+    best = round_best, best_v = round_v;
+    if (!moved_far) break;
+  }
+  SurfacePoint out = at;
+  out.p = best;
+  out.param = best.head<2>();
+  return out;
+}
+
+
+void MeshSurface::add_vertex_samples() {
+  // The mesh's vertices are samples too, joined by the mesh's own triangles: on a mesh the optima sit
+  // on vertices and along creases, which grid samples straddle.
+  const int first = samples_.size();
+  std::vector<Vec3> normal_sum(mesh_.vertices.size(), Vec3::Zero());
+  std::vector<int> incident(mesh_.vertices.size(), -1);
+  for (size_t k = 0; k < mesh_.triangles.size(); ++k) {
+    const auto& t = mesh_.triangles[k];
+    Vec3 n = (mesh_.vertices[t[1]] - mesh_.vertices[t[0]]).cross(mesh_.vertices[t[2]] - mesh_.vertices[t[0]]);
+    if (n.z() < 0) n = -n;
+    for (int v : t) normal_sum[v] += n, incident[v] = static_cast<int>(k);
+  }
+  for (size_t v = 0; v < mesh_.vertices.size(); ++v) {
+    const int corner = incident[v] < 0 ? 0 : static_cast<int>(std::find(mesh_.triangles[incident[v]].begin(),
+                                                                          mesh_.triangles[incident[v]].end(), v) -
+                                                                mesh_.triangles[incident[v]].begin());
+    samples_.points.push_back(mesh_.vertices[v]);
+    samples_.normals.push_back(normal_sum[v].norm() > 0 ? Vec3(normal_sum[v].normalized()) : Vec3(0, 0, 1));
+    samples_.params.push_back(mesh_.vertices[v].head<2>());
+    samples_.source_triangles.push_back(incident[v]);
+    samples_.source_barycentric.push_back(Vec3::Unit(corner));
+  }
+  for (const auto& t : mesh_.triangles) samples_.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+}
+
+MeshSurface::~MeshSurface() = default;
+
+Vec3 MeshSurface::point(const Vec2& xy) const {
+  const auto hit = tree_->top(xy.x(), xy.y());
+  if (!hit) return {xy.x(), xy.y(), -std::numeric_limits<double>::infinity()};
+  return hit->first;
+}
+
+}  // namespace vcrf
