@@ -17,7 +17,8 @@ add_executable(vcrf_tests
   planner/random_patches_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
-  verifier_test.cpp)
+  verifier_test.cpp
+  mesh_verifier_test.cpp)
 target_include_directories(vcrf_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vcrf_tests PRIVATE vcrf::core GTest::gtest GTest::gtest_main vcrf_warnings)
 gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
@@ -25,6 +26,8 @@ gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
 # End to end: the command line, as a user runs it.
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
+add_test(NAME cli_mesh_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_end_to_end.sh)
 add_test(NAME cli_bad_mesh
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mesh.sh)
 add_test(NAME cli_bad_input

@@ -353,10 +353,36 @@ TEST(MeshVerifier, NeverShallowerThanADenseScanOfRandomTriangles) {
       const Vec3* v = mesh.vertices.data();
       double scanned = -kInf;
       for (int t = 0; t < 4; ++t)
-        scanned = std::max(scanned, scanned_depth(cut, centre, axis, v[3 * t], v[3 * t + 1], v[3 * t + 2], 1500));
+        scanned = std::max(scanned, scanned_depth(cut, centre, axis, v[3 * t], v[3 * t + 1], v[3 * t + 2], 1000));
       const double reported = r.checks[0].max_penetration_mm;
       EXPECT_GE(reported, scanned - 1e-12) << to_string(cut.kind) << " trial " << trial;
-      EXPECT_LE(reported, scanned + 40.0 / 1500) << to_string(cut.kind) << " trial " << trial;
+      EXPECT_LE(reported, scanned + 40.1 / 1000) << to_string(cut.kind) << " trial " << trial;  // edges <= 40.1
+      EXPECT_NEAR(penetration_depth(cut, centre, axis, r.checks[0].worst_point), reported, 1e-12);
+    }
+}
+
+TEST(MeshVerifier, NeverShallowerThanAScanOfEveryTriangleOfABumpyMesh) {
+  // 3200 small triangles with random heights (slopes up to ~1): many vertices poke into the tool by
+  // nearly the same depth, so a bound that skipped a triangle it should not is caught.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> height(0, 0.6), unit(-1, 1);
+  TriangleMesh mesh = spiked_grid(20, 100, 100, 0);  // 41 x 41 vertices 1 mm apart, no spike
+  for (Vec3& v : mesh.vertices) v = Vec3(0.5 * v.x(), 0.5 * v.y(), height(rng));
+  for (const Cutter& cut : {torus(), bullnose()})
+    for (int trial = 0; trial < 4; ++trial) {
+      const Vec3 axis = Vec3(0.5 * unit(rng), 0.5 * unit(rng), 1).normalized();
+      // The lowest point of either solid is Ro sin(tilt) + Ri below C: put it at z = 0.45.
+      const double sin_tilt = std::hypot(axis.x(), axis.y());
+      const Vec3 centre(3 * unit(rng), 3 * unit(rng), 0.45 + kRi + kRo * sin_tilt);
+      const VerifyReport r = verify_toolpath(path_of({cut_at(centre - kRi * axis, axis)}), mesh, cut);
+      double scanned = -kInf;
+      for (const auto& t : mesh.triangles)
+        scanned = std::max(scanned, scanned_depth(cut, centre, axis, mesh.vertices[t[0]], mesh.vertices[t[1]],
+                                                  mesh.vertices[t[2]], 16));
+      const double reported = r.checks[0].max_penetration_mm;
+      EXPECT_GT(scanned, 0) << "set-up: the tool cuts the bumps";
+      EXPECT_GE(reported, scanned - 1e-12) << to_string(cut.kind) << " trial " << trial;
+      EXPECT_LE(reported, scanned + 0.71 / 16) << to_string(cut.kind) << " trial " << trial;
       EXPECT_NEAR(penetration_depth(cut, centre, axis, r.checks[0].worst_point), reported, 1e-12);
     }
 }

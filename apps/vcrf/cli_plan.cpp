@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <sys/resource.h>
 
 #include "cli_common.h"
 #include "plan_args.h"
@@ -58,6 +59,8 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
     std::printf("  tilt           %.4f .. %.4f deg\n", tilt.lo, tilt.hi);
   }
   std::printf("  time           %.1f ms (%.3f ms per position)\n", seconds * 1e3, seconds * 1e3 / std::max(cuts, 1));
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) std::printf("  peak memory    %.1f MB\n", usage.ru_maxrss / 1024.0);
   std::printf("  written        %s\n", out.c_str());
 }
 

@@ -59,11 +59,12 @@ struct VerifyReport {
 [[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
                                            const VerifyOptions& options = {});
 
-/// The same checks against a triangle mesh, exactly on its triangles: the triangles meeting the cube
-/// of half-side Ro + Ri around C are sampled at options.sample_spacing_mm on a barycentric grid and
-/// their deepest samples refined by a local search on the triangle (edges and corners included); p1
-/// and p2 are measured to the mesh by the exact point-triangle distance. Same report and semantics;
-/// its grid_u is the number of triangles and grid_v is 0 (there is no parameter grid).
+/// The same checks against a triangle mesh, exactly on its triangles: the triangles within reach of
+/// the tool (Ro + Ri from C) are sampled at options.sample_spacing_mm on a barycentric grid and their
+/// deepest samples refined by a local search on the triangle, edges and corners included (triangles
+/// that provably cannot hold a deeper point are skipped); p1 and p2 are measured to the mesh by the
+/// exact point-triangle distance. Same report and semantics; its grid_u is the number of triangles
+/// and grid_v is 0 (there is no parameter grid).
 /// @throw InputError as above, and for a mesh without triangles, with a non-finite vertex or with a
 /// vertex index out of range.
 [[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, const Cutter& cutter,

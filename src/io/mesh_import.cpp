@@ -94,10 +94,12 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
     if (probe.peek() == std::ifstream::traits_type::eof()) throw InputError(name + ": the file is empty");
   }
   Assimp::Importer importer;
-  // Points and lines are sorted out of the triangles so that they can be refused by name.
+  // Points and lines are sorted out of the triangles so that they can be refused by name. Identical
+  // vertices are joined below by exact position (assimp's own joining compares normals too, and costs
+  // several times the mesh in memory).
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);
   const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+      name, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr) throw InputError(name + ": not a mesh assimp can read: " + importer.GetErrorString());
   ImportedMesh out;
   out.meshes_in_file = static_cast<int>(scene->mNumMeshes);

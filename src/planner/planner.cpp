@@ -37,9 +37,9 @@ constexpr double kPolarZoneSpacings = 3;
 constexpr int kStartsOffered = 4;
 /// The polar grid about P: radii (log-spaced from kNearP to the polar zone) x directions, and how many of
 /// its discrete minima start searches.
-constexpr int kPolarRadii = 8;
+constexpr int kPolarRadii = 12;
 constexpr int kPolarAngles = 48;
-constexpr int kPolarStarts = 2;
+constexpr int kPolarStarts = 4;
 
 /// Orthonormal frame of the pivot: e horizontal from the tool axis towards P, t the tool axis, a = e x t.
 struct PivotFrame {

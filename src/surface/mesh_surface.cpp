@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "planner/local_search.h"
@@ -21,6 +22,14 @@ using Triangle = Kernel::Triangle_3;
 using TriangleIterator = std::vector<Triangle>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
 using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+/// Meshes whose typical edge is at least this many sample spacings get their vertices as samples too.
+constexpr double kVertexSamplesFromEdge = 0.5;
+/// Polishing rounds at most, each reaching about one typical edge from the current best point.
+constexpr int kMaxPolishRounds = 16;
+/// A facet search ends once its moves gain less than this (in the cost's units, mm or radians): far
+/// below any tolerance, it stops the crawl along the facet's edges that its walls would cause.
+constexpr double kFacetSettle = 1e-11;
 
 /// Largest sample grid, per direction: keeps a mistyped spacing from eating memory.
 constexpr int kMaxSamplesPerDirection = 20001;
@@ -96,7 +105,14 @@ MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move
       bounds_.extend(p);
     }
   }
-  if (samples_.size() == 0) throw InputError("the mesh has no point visible from above");
+  if (samples_.size() == 0) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "no sample of the mesh is visible from above: it spans %.3g x %.3g mm, and samples are %.3g mm "
+                  "apart (use --scale if its units are not mm, or a finer --sample-spacing)",
+                  hi.x() - lo.x(), hi.y() - lo.y(), spacing_mm);
+    throw InputError(msg);
+  }
   for (int i = 0; i + 1 < nx; ++i)
     for (int j = 0; j + 1 < ny; ++j) {
       const int a = node[static_cast<size_t>(i) * ny + j], b = node[static_cast<size_t>(i + 1) * ny + j];
@@ -104,7 +120,6 @@ MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move
       if (a >= 0 && b >= 0 && c >= 0) samples_.triangles.push_back({a, b, c});
       if (a >= 0 && c >= 0 && d >= 0) samples_.triangles.push_back({a, c, d});
     }
-  add_vertex_samples();
   samples_.spacing_mm = std::max(cell.x(), cell.y());
   // One cell step in (x, y) moves at most its diagonal horizontally; steep facets make it longer on the
   // surface, which only makes the refinement's stopping rule more careful than asked.
@@ -116,6 +131,9 @@ MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move
   }
   std::nth_element(edges.begin(), edges.begin() + edges.size() / 2, edges.end());
   typical_edge_mm_ = edges[edges.size() / 2];
+  // Where facets are larger than the samples' spacing, optima on vertices and along creases fall
+  // between grid samples: the vertices become samples too. Finer meshes are resolved by the grid.
+  if (typical_edge_mm_ >= kVertexSamplesFromEdge * samples_.spacing_mm) add_vertex_samples();
 }
 
 namespace {
@@ -143,41 +161,45 @@ std::pair<double, double> minimize_on_unit_interval(F f, double tol) {
 }  // namespace
 
 SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, double stop_mm) const {
-  constexpr int kMaxRounds = 64;
   Vec3 best = at.p;
   double best_v = cost(best);
   std::vector<AabbTree::Primitive_id> near;
-  for (int round = 0; round < kMaxRounds; ++round) {
-    const double r = 1.5 * typical_edge_mm_;
+  const auto facet_minimum = [&](const std::array<int, 3>& t, Vec3& point, double& value) {
+    // Inside the facet, in barycentric coordinates (s, t) with s, t >= 0, s + t <= 1.
+    const Vec3 &a = mesh_.vertices[t[0]], &b = mesh_.vertices[t[1]], &c = mesh_.vertices[t[2]];
+    LocalSearchOptions opt;
+    opt.step = Vec2(0.25, 0.25);
+    opt.stop_fraction = stop_mm / (4 * std::max((b - a).norm(), (c - a).norm()));
+    opt.value_tolerance = kFacetSettle;
+    const auto on_facet = [&](const Vec2& st) {
+      return st.x() + st.y() > 1 ? std::numeric_limits<double>::infinity() : cost(a + st.x() * (b - a) + st.y() * (c - a));
+    };
+    const LocalSearchResult in = local_minimize(on_facet, Vec2(1.0 / 3, 1.0 / 3), opt);
+    if (in.value < value) value = in.value, point = a + in.x.x() * (b - a) + in.x.y() * (c - a);
+  };
+  for (int round = 0; round < kMaxPolishRounds; ++round) {
+    const double r = typical_edge_mm_;
     const Kernel::Iso_cuboid_3 box(best.x() - r, best.y() - r, best.z() - r, best.x() + r, best.y() + r, best.z() + r);
     near.clear();
     tree_->tree.all_intersected_primitives(box, std::back_inserter(near));
     Vec3 round_best = best;
     double round_v = best_v;
-    const auto offer = [&](const Vec3& q) {
-      const double v = cost(q);
-      if (v < round_v) round_v = v, round_best = q;
-    };
+    // Every vertex and the minimum along every edge near the best point...
     for (const auto& id : near) {
       const auto& t = mesh_.triangles[static_cast<size_t>(id - tree_->triangles.cbegin())];
-      const Vec3 &a = mesh_.vertices[t[0]], &b = mesh_.vertices[t[1]], &c = mesh_.vertices[t[2]];
-      offer(a), offer(b), offer(c);
-      for (const auto& [p, q] : {std::pair{&a, &b}, std::pair{&b, &c}, std::pair{&c, &a}}) {
-        const double tol = stop_mm / std::max((*q - *p).norm(), stop_mm);
-        const auto [s, v] = minimize_on_unit_interval([&](double u) { return cost(*p + u * (*q - *p)); }, tol);
-        if (v < round_v) round_v = v, round_best = *p + s * (*q - *p);
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 &p = mesh_.vertices[t[k]], &q = mesh_.vertices[t[(k + 1) % 3]];
+        const double tol = stop_mm / std::max((q - p).norm(), stop_mm);
+        const auto [u, v] = minimize_on_unit_interval([&](double w) { return cost(p + w * (q - p)); }, tol);
+        if (v < round_v) round_v = v, round_best = p + u * (q - p);
       }
-      // Inside the facet, in barycentric coordinates (s, t) with s, t >= 0, s + t <= 1.
-      LocalSearchOptions opt;
-      opt.step = Vec2(0.25, 0.25);
-      opt.stop_fraction = stop_mm / (4 * std::max((b - a).norm(), (c - a).norm()));
-      const auto on_facet = [&](const Vec2& st) {
-        return st.x() + st.y() > 1 ? std::numeric_limits<double>::infinity() : cost(a + st.x() * (b - a) + st.y() * (c - a));
-      };
-      const LocalSearchResult in = local_minimize(on_facet, Vec2(1.0 / 3, 1.0 / 3), opt);
-      if (in.value < round_v) round_v = in.value, round_best = a + in.x.x() * (b - a) + in.x.y() * (c - a);
     }
-    if (!(round_v < best_v)) break;
+    // ... and inside the facet under it; once vertices and edges gain nothing, inside every facet near.
+    if (const auto under = tree_->top(round_best.x(), round_best.y())) facet_minimum(mesh_.triangles[under->second], round_best, round_v);
+    if (!(round_v < best_v)) {
+      for (const auto& id : near) facet_minimum(mesh_.triangles[static_cast<size_t>(id - tree_->triangles.cbegin())], round_best, round_v);
+      if (!(round_v < best_v)) break;
+    }
     const bool moved_far = (round_best - best).norm() > stop_mm;
     best = round_best, best_v = round_v;
     if (!moved_far) break;
@@ -187,7 +209,6 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
   out.param = best.head<2>();
   return out;
 }
-
 
 void MeshSurface::add_vertex_samples() {
   // The mesh's vertices are samples too, joined by the mesh's own triangles: on a mesh the optima sit

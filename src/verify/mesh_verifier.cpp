@@ -90,6 +90,9 @@ void check_position(const ToolPosition& pos, int position) {
 void check_mesh(const TriangleMesh& mesh) {
   if (mesh.triangles.empty())
     throw InputError("verify: the mesh has no triangles (" + std::to_string(mesh.vertices.size()) + " vertices)");
+  if (mesh.triangles.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+    throw InputError("verify: the mesh has more triangles than the verifier can index (" +
+                     std::to_string(mesh.triangles.size()) + ")");
   const long long count = static_cast<long long>(mesh.vertices.size());
   for (size_t v = 0; v < mesh.vertices.size(); ++v)
     if (!mesh.vertices[v].allFinite())
@@ -210,18 +213,20 @@ class MeshIndex {
 struct TriangleSearchResult {
   Vec2 st;
   double value;
+  bool abandoned = false;
 };
 
 /// Compass search maximising f on the parameter triangle: poll the 8 neighbours (+-h, 0), (0, +-h),
 /// (+-h, -+h), (+-h, +-h), each projected onto the triangle; move to the best that improves f, else
 /// halve h. The directions include those of the three edges (1, 0), (0, 1), (1, -1), so at an edge or
 /// a corner the poll still follows every feasible direction and the search ends at a constrained
-/// local maximum to within the step. Stops when h < final_step (or after kMaxSearchEvaluations).
-template <class F>
-TriangleSearchResult maximise_on_triangle(F&& f, Vec2 start, double step, double final_step) {
+/// local maximum to within the step. Stops when h < final_step (or after kMaxSearchEvaluations), or
+/// when give_up(current point) says after a halving that the search cannot pay off (then `abandoned`).
+template <class F, class GiveUp>
+TriangleSearchResult maximise_on_triangle(F&& f, Vec2 start, double step, double final_step, GiveUp&& give_up) {
   static constexpr std::array<std::array<int, 2>, 8> kDirections{
       {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, -1}, {-1, 1}, {1, 1}, {-1, -1}}};
-  TriangleSearchResult best{onto_parameter_triangle(start), 0};
+  TriangleSearchResult best{onto_parameter_triangle(start), 0, false};
   best.value = f(best.st);
   int evaluations = 1;
   while (step >= final_step && evaluations < kMaxSearchEvaluations) {
@@ -231,12 +236,17 @@ TriangleSearchResult maximise_on_triangle(F&& f, Vec2 start, double step, double
       if (st == best.st) continue;  // projected back onto the current point
       const double value = f(st);
       ++evaluations;
-      if (value > poll_best.value) poll_best = TriangleSearchResult{st, value};
+      if (value > poll_best.value) poll_best = TriangleSearchResult{st, value, false};
     }
-    if (poll_best.value > best.value)
+    if (poll_best.value > best.value) {
       best = poll_best;
-    else
+    } else {
       step *= 0.5;
+      if (give_up(best.st)) {
+        best.abandoned = true;
+        break;
+      }
+    }
   }
   return best;
 }
@@ -257,6 +267,10 @@ class TriangleSamples {
   struct Start {
     double depth;
     int i, j;
+  };
+  struct Starts {
+    std::array<Start, kRefinedMaxima> start{};  // deepest first
+    int count = 0;
   };
 
   /// Samples `tri` at its n-grid within `radius` of `centre`. Row j, X = R_j + i d with R_j = a + j/n e2
@@ -286,17 +300,16 @@ class TriangleSamples {
   /// Up to kRefinedMaxima discrete local maxima (no sampled lattice neighbour deeper), deepest first.
   /// Each basin of the depth holds one, so the starts are spread over the basins, not crowded into the
   /// widest one.
-  [[nodiscard]] std::array<Start, kRefinedMaxima> deepest_local_maxima(int& count) const {
-    std::array<Start, kRefinedMaxima> best{};
-    count = 0;
+  [[nodiscard]] Starts deepest_local_maxima() const {
+    Starts best;
     for (int j = 0; j <= n_; ++j)
       for (int i = rows_[j].i_lo; i <= rows_[j].i_hi; ++i) {
         const double depth = depths_[rows_[j].first + i - rows_[j].i_lo];
         if (!is_local_maximum(i, j, depth)) continue;
-        if (count == kRefinedMaxima && depth <= best[count - 1].depth) continue;
-        int k = count < kRefinedMaxima ? count++ : count - 1;
-        for (; k > 0 && best[k - 1].depth < depth; --k) best[k] = best[k - 1];
-        best[k] = Start{depth, i, j};
+        if (best.count == kRefinedMaxima && depth <= best.start[kRefinedMaxima - 1].depth) continue;
+        int k = best.count < kRefinedMaxima ? best.count++ : kRefinedMaxima - 1;
+        for (; k > 0 && best.start[k - 1].depth < depth; --k) best.start[k] = best.start[k - 1];
+        best.start[k] = Start{depth, i, j};
       }
     return best;
   }
@@ -341,24 +354,27 @@ class TriangleSamples {
 
 // ------------------------------------------------------------------------------ one position
 
-/// Upper bounds of the depth over a box or a triangle, for one tool position (see the bounds above).
-class DepthBounds {
+/// The depth of a point inside the cutter at one tool position, and upper bounds of it over a box or a
+/// triangle (see the bounds above).
+class PositionDepth {
  public:
-  DepthBounds(const Cutter& cutter, const Vec3& centre, const Vec3& axis)
+  PositionDepth(const Cutter& cutter, const Vec3& centre, const Vec3& axis)
       : cutter_(cutter), centre_(centre), axis_(axis) {}
 
-  [[nodiscard]] double over_box(const Vec3& lo, const Vec3& hi) const {
+  [[nodiscard]] double depth(const Vec3& x) const { return verify::penetration_depth(cutter_, centre_, axis_, x); }
+
+  [[nodiscard]] double bound_over_box(const Vec3& lo, const Vec3& hi) const {
     const Vec3 mid = (lo + hi) / 2, half = (hi - lo) / 2;
     const double lipschitz = depth(mid) + half.norm();
     const Tangent t = disk_tangent(mid);
     return std::min(lipschitz, t.value + t.gradient.cwiseAbs().dot(half));
   }
 
-  [[nodiscard]] double over_triangle(const Triangle& tri) const {
-    const Vec3 g = tri.centroid();
-    const Vec3 to_a = tri.a - g, to_b = to_a + tri.e1, to_c = to_a + tri.e2;
-    const double lipschitz = depth(g) + std::max({to_a.norm(), to_b.norm(), to_c.norm()});
-    const Tangent t = disk_tangent(g);
+  /// Both bounds taken at the point x0 (any point; the centroid bounds a whole triangle best).
+  [[nodiscard]] double bound_over_triangle(const Triangle& tri, const Vec3& x0) const {
+    const Vec3 to_a = tri.a - x0, to_b = to_a + tri.e1, to_c = to_a + tri.e2;
+    const double lipschitz = depth(x0) + std::max({to_a.norm(), to_b.norm(), to_c.norm()});
+    const Tangent t = disk_tangent(x0);
     return std::min(lipschitz, t.value + std::max({t.gradient.dot(to_a), t.gradient.dot(to_b), t.gradient.dot(to_c)}));
   }
 
@@ -367,8 +383,6 @@ class DepthBounds {
     double value;   // f(X0) = Ri - D_disk(X0)
     Vec3 gradient;  // of f at X0; zero on the disk itself, where f = Ri is its maximum
   };
-
-  [[nodiscard]] double depth(const Vec3& x) const { return verify::penetration_depth(cutter_, centre_, axis_, x); }
 
   /// Y = C + radial part of X - C, pulled in to length Ro if longer; f = Ri - |X - Y|.
   [[nodiscard]] Tangent disk_tangent(const Vec3& x) const {
@@ -405,9 +419,9 @@ class BoundedTraversal {
  public:
   using Priority = double;
 
-  BoundedTraversal(const Cutter& cutter, const Vec3& centre, const DepthBounds& bounds, const Deepest& deepest,
+  BoundedTraversal(const Cutter& cutter, const Vec3& centre, const PositionDepth& tool, const Deepest& deepest,
                    ConsiderTriangle& consider)
-      : bounds_(bounds), deepest_(deepest), consider_(consider) {
+      : tool_(tool), deepest_(deepest), consider_(consider) {
     const double reach = verify::cutter_reach(cutter);
     reach_box_ = CGAL::Bbox_3(centre.x() - reach, centre.y() - reach, centre.z() - reach, centre.x() + reach,
                               centre.y() + reach, centre.z() + reach);
@@ -420,7 +434,7 @@ class BoundedTraversal {
     const CGAL::Bbox_3& box = node.bbox();
     if (!boxes_overlap(box, reach_box_)) return {false, -kInf};
     const Vec3 lo(box.xmin(), box.ymin(), box.zmin()), hi(box.xmax(), box.ymax(), box.zmax());
-    const double bound = bounds_.over_box(lo, hi);
+    const double bound = tool_.bound_over_box(lo, hi);
     return {bound > deepest_.depth, bound};
   }
 
@@ -435,7 +449,7 @@ class BoundedTraversal {
   void intersection(const Vec3&, const MeshTrianglePrimitive& primitive) { consider_(primitive.id(), reach_box_); }
 
  private:
-  const DepthBounds& bounds_;
+  const PositionDepth& tool_;
   const Deepest& deepest_;
   ConsiderTriangle& consider_;
   CGAL::Bbox_3 reach_box_;
@@ -472,13 +486,13 @@ class PositionVerifier {
   /// beat the deepest point found so far is searched.
   Deepest find_deepest_point(const Vec3& centre, const Vec3& axis) {
     Deepest deepest;
-    const DepthBounds bounds(cutter_, centre, axis);
+    const PositionDepth tool(cutter_, centre, axis);
     auto consider = [&](int id, const CGAL::Bbox_3& reach_box) {
       const Triangle tri = triangle_of(mesh_, id);
-      if (boxes_overlap(bbox_of(tri), reach_box) && bounds.over_triangle(tri) > deepest.depth)
-        search_triangle(tri, centre, axis, deepest);
+      if (boxes_overlap(bbox_of(tri), reach_box) && tool.bound_over_triangle(tri, tri.centroid()) > deepest.depth)
+        search_triangle(tri, tool, centre, deepest);
     };
-    BoundedTraversal<decltype(consider)> traversal(cutter_, centre, bounds, deepest, consider);
+    BoundedTraversal<decltype(consider)> traversal(cutter_, centre, tool, deepest, consider);
     index_.traverse_by_priority(centre, traversal);
     return deepest;
   }
@@ -490,20 +504,23 @@ class PositionVerifier {
   }
 
   /// Samples the part of `tri` in reach, then refines its deepest local maxima that could still beat
-  /// `deepest` (a sample's neighbourhood is at most `cover` deeper than the sample).
-  void search_triangle(const Triangle& tri, const Vec3& centre, const Vec3& axis, Deepest& deepest) {
+  /// `deepest` (a sample's neighbourhood is at most `cover` deeper than the sample). A search that
+  /// finds, from where it stands, that no point of the triangle can beat `deepest` ends the triangle.
+  void search_triangle(const Triangle& tri, const PositionDepth& tool, const Vec3& centre, Deepest& deepest) {
     const int n = grid_divisions(tri.longest_edge, options_.sample_spacing_mm);
     const double cover = tri.longest_edge / n / std::sqrt(3.0);
-    auto depth_at = [&](const Vec2& st) { return verify::penetration_depth(cutter_, centre, axis, tri.at(st)); };
+    auto depth_at = [&](const Vec2& st) { return tool.depth(tri.at(st)); };
+    auto hopeless = [&](const Vec2& st) { return tool.bound_over_triangle(tri, tri.at(st)) <= deepest.depth; };
     samples_.sample(tri, n, centre, verify::cutter_reach(cutter_) + cover, depth_at);
     if (samples_.empty()) return;  // out of reach
-    int count = 0;
-    const auto starts = samples_.deepest_local_maxima(count);
+    const TriangleSamples::Starts starts = samples_.deepest_local_maxima();
     const double final_step = kFinalStepMm / std::max(tri.longest_edge, kFinalStepMm);
-    for (int k = 0; k < count; ++k) {
-      if (starts[k].depth + cover <= deepest.depth) break;
+    for (int k = 0; k < starts.count; ++k) {
+      const TriangleSamples::Start& start = starts.start[k];
+      if (start.depth + cover <= deepest.depth) break;
       const TriangleSearchResult r =
-          maximise_on_triangle(depth_at, samples_.parameter(starts[k].i, starts[k].j), 1.0 / n, final_step);
+          maximise_on_triangle(depth_at, samples_.parameter(start.i, start.j), 1.0 / n, final_step, hopeless);
+      if (r.abandoned) return;
       if (r.value > deepest.depth) deepest = Deepest{r.value, tri.at(r.st)};
     }
   }

@@ -483,8 +483,10 @@ VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, con
 std::string format_verify_report(const VerifyReport& report, const VerifyOptions& options) {
   std::ostringstream out;
   out << "gouge verification: " << (report.passed ? "PASSED" : "FAILED") << "  (tolerance "
-      << mm(options.tolerance_mm) << ", sample spacing " << mm(options.sample_spacing_mm) << ", grid "
-      << report.grid_u << " x " << report.grid_v << ")\n";
+      << mm(options.tolerance_mm) << ", sample spacing " << mm(options.sample_spacing_mm)
+      << (report.grid_v == 0 ? ", mesh of " + std::to_string(report.grid_u) + " triangles"
+                             : ", grid " + std::to_string(report.grid_u) + " x " + std::to_string(report.grid_v))
+      << ")\n";
   out << "  positions " << report.positions << " (cut " << report.cut_positions << ", lift "
       << report.positions - report.cut_positions << "), checked " << report.checked << " with surface in reach, "
       << report.with_p1 << " with p1, " << report.with_p2 << " with p2\n";

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Meshes end to end: plan and verify on STL (binary, ASCII), OBJ and PLY, a third-party mesh, the
+# mesh-versus-patch comparison, and a mesh of a million triangles.
+set -euo pipefail
+VCRF=${VCRF:?set VCRF to the vcrf binary}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+MODELS=/usr/share/assimp/models  # Debian's assimp-testmodels
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+small=(--side-step 36 --forward-step 6)
+
+plan_and_verify() {  # plan_and_verify NAME SURFACE [options...]
+  local name=$1 surface=$2
+  shift 2
+  "$VCRF" plan --surface "$surface" --out "$work/$name.csv" "$@" > "$work/plan.txt" 2> "$work/plan.err" \
+    || { cat "$work/plan.err"; fail "$name: plan"; }
+  local mesh_opts=()
+  for a in "$@"; do mesh_opts+=("$a"); done
+  "$VCRF" verify --toolpath "$work/$name.csv" --surface "$surface" $(printf '%s\n' "$@" | grep -A1 -e '--scale' | tr '\n' ' ') \
+    > "$work/verify.txt" || { cat "$work/verify.txt"; fail "$name: verify"; }
+  echo "$name: $(grep -E 'two contacts' "$work/plan.txt" | tr -s ' '); $(head -1 "$work/verify.txt")"
+}
+
+for fmt in stl stl-ascii obj; do
+  "$VCRF" tessellate --surface saddle --cells 60 --format "$fmt" --out "$work/saddle-$fmt.mesh.$([ "$fmt" = obj ] && echo obj || echo stl)" > /dev/null
+done
+plan_and_verify saddle-stl "$work/saddle-stl.mesh.stl" "${small[@]}"
+plan_and_verify saddle-stl-ascii "$work/saddle-stl-ascii.mesh.stl" "${small[@]}"
+plan_and_verify saddle-obj "$work/saddle-obj.mesh.obj" "${small[@]}"
+plan_and_verify third-party-sphere "$ROOT/meshes/third-party/sphereWithHole.stl" --scale 20 --side-step 6 --forward-step 3
+plan_and_verify third-party-ply "$MODELS/PLY/Wuson.ply" --scale 40 --side-step 9 --forward-step 4
+
+# The mesh of a surface converges to the surface: compare the shipped coarse and fine meshes.
+"$VCRF" compare --surface concave --with "$ROOT/meshes/concave-coarse.stl" --with "$ROOT/meshes/concave-fine.stl" \
+  "${small[@]}" --csv "$work/compare.csv" > "$work/compare.txt"
+cat "$work/compare.txt"
+order=$(awk '/concave-fine.stl/ {print $(NF-1)}' "$work/compare.txt")
+awk -v o="$order" 'BEGIN { exit !(o > 1.6 && o < 2.6) }' || fail "mesh-to-patch drop difference does not shrink quadratically (order $order)"
+[ "$(wc -l < "$work/compare.csv")" -gt 40 ] || fail "compare CSV"
+
+# A million triangles: loads and plans the paper footprint; the summary reports the peak memory.
+"$VCRF" tessellate --surface convex --cells 708 --out "$work/million.stl" | tee "$work/tess.txt"
+grep -q "1002528 triangles" "$work/tess.txt" || fail "expected 1002528 triangles"
+"$VCRF" plan --surface "$work/million.stl" --out "$work/million.csv" > "$work/plan.txt" 2> /dev/null || fail "plan on 1M triangles"
+grep -E "positions|two contacts|time|peak memory" "$work/plan.txt"
+grep -q "760 cut" "$work/plan.txt" || fail "the million-triangle plan is not the 760-position footprint"
+peak=$(awk '/peak memory/ {print $3}' "$work/plan.txt")
+awk -v p="$peak" 'BEGIN { exit !(p < 1024) }' || fail "peak memory $peak MB for a million triangles"
+echo "meshes end to end: all checks passed"
