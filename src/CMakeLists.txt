@@ -16,6 +16,7 @@ add_library(vcrf_core
   verify/penetration.cpp
   verify/verifier.cpp
   verify/mesh_verifier.cpp
+  verify/report_building.cpp
   io/atomic_file.cpp
   io/surface_io.cpp
   io/toolpath_io.cpp

@@ -12,13 +12,13 @@
 #include <sstream>
 
 #include "verify/penetration.h"
+#include "verify/report_building.h"
 #include "vcrf/error.h"
 
 namespace vcrf {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kAxisUnitTolerance = 1e-9;     // | |axis| - 1 | allowed (CSV keeps 12 digits)
 constexpr int kRefinedMaxima = 4;               // deepest samples refined per position
 constexpr int kMaximaSeparation = 2;            // in grid steps: refined samples lie further apart than this
 constexpr double kDepthParamStep = 1e-9;        // final pattern-search step in (u, v), depth refinement
@@ -29,43 +29,6 @@ constexpr int kMaxBucketsPerSide = 2048;
 constexpr int kListedFailures = 8;              // failing positions listed by the report
 
 // ---------------------------------------------------------------------------------------------- input
-
-std::string describe(const Vec3& p) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.6g, %.6g, %.6g)", p.x(), p.y(), p.z());
-  return buf;
-}
-
-void check_options(const VerifyOptions& options) {
-  if (!std::isfinite(options.tolerance_mm) || options.tolerance_mm < 0)
-    throw InputError("verify tolerance must be a finite number >= 0 mm, got " + std::to_string(options.tolerance_mm));
-  if (!std::isfinite(options.sample_spacing_mm) || options.sample_spacing_mm <= 0)
-    throw InputError("verify sample spacing must be a finite number > 0 mm, got " +
-                     std::to_string(options.sample_spacing_mm));
-}
-
-void check_position(const ToolPosition& pos, int position) {
-  const std::string where = "toolpath position " + std::to_string(position) + " (pass " + std::to_string(pos.pass) +
-                            ", index " + std::to_string(pos.index) + "): ";
-  if (!pos.tip.allFinite()) throw InputError(where + "tip " + describe(pos.tip) + " is not finite");
-  if (!pos.axis.allFinite()) throw InputError(where + "axis " + describe(pos.axis) + " is not finite");
-  if (!pos.footprint.allFinite() || !std::isfinite(pos.drop_z) || !std::isfinite(pos.tilt_deg))
-    throw InputError(where + "footprint, drop_z or tilt_deg is not finite");
-  if (pos.p1 && !pos.p1->allFinite()) throw InputError(where + "p1 " + describe(*pos.p1) + " is not finite");
-  if (pos.p2 && !pos.p2->allFinite()) throw InputError(where + "p2 " + describe(*pos.p2) + " is not finite");
-  const double length = pos.axis.norm();
-  if (std::abs(length - 1) > kAxisUnitTolerance) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.12g", length);
-    throw InputError(where + "axis " + describe(pos.axis) + " is not a unit vector (length " + buf + ")");
-  }
-}
-
-void check_inputs(const Toolpath& path, const Cutter& cutter, const VerifyOptions& options) {
-  cutter.validate();
-  check_options(options);
-  for (int i = 0; i < static_cast<int>(path.positions.size()); ++i) check_position(path.positions[i], i);
-}
 
 // ------------------------------------------------------------------------------- patch evaluation
 
@@ -397,24 +360,6 @@ class PositionVerifier {
 
 // ----------------------------------------------------------------------------------- the report
 
-void add_to_report(const PositionCheck& c, VerifyReport& report) {
-  if (c.max_penetration_mm > -kInf) ++report.checked;
-  report.with_p1 += c.has_p1 ? 1 : 0;
-  report.with_p2 += c.has_p2 ? 1 : 0;
-  report.gouging += c.gouge ? 1 : 0;
-  report.contacts_off += c.contact_off ? 1 : 0;
-  if (c.max_penetration_mm > report.worst_gouge_mm) {
-    report.worst_gouge_mm = c.max_penetration_mm;
-    report.worst_gouge_position = c.position;
-    report.worst_gouge_point = c.worst_point;
-  }
-  const double contact_error = std::max({c.p1_surface_mm, c.p1_tool_mm, c.p2_surface_mm, c.p2_tool_mm});
-  if ((c.has_p1 || c.has_p2) && (report.worst_contact_position < 0 || contact_error > report.worst_contact_error_mm)) {
-    report.worst_contact_error_mm = contact_error;
-    report.worst_contact_position = c.position;
-  }
-}
-
 const PositionCheck* find_check(const VerifyReport& report, int position) {
   for (const PositionCheck& c : report.checks)
     if (c.position == position) return &c;
@@ -452,7 +397,7 @@ void list_failures(std::ostringstream& out, const VerifyReport& report, bool gou
     if (listed++ == kListedFailures) break;
     out << "    " << name_position(report, c.position) << ": ";
     if (gouges)
-      out << "depth " << mm(c.max_penetration_mm) << " at " << describe(c.worst_point) << "\n";
+      out << "depth " << mm(c.max_penetration_mm) << " at " << verify::describe(c.worst_point) << "\n";
     else
       out << contact_errors_of(c) << "\n";
   }
@@ -463,7 +408,7 @@ void list_failures(std::ostringstream& out, const VerifyReport& report, bool gou
 
 VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
                              const VerifyOptions& options) {
-  check_inputs(path, cutter, options);
+  verify::check_inputs(path, cutter, options);
   PositionVerifier verifier(patch, cutter, options);
   VerifyReport report;
   report.positions = static_cast<int>(path.positions.size());
@@ -474,7 +419,7 @@ VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, con
     if (pos.kind != PositionKind::Cut) continue;
     ++report.cut_positions;
     report.checks.push_back(verifier.check(pos, i));
-    add_to_report(report.checks.back(), report);
+    verify::add_to_report(report.checks.back(), report);
   }
   report.passed = report.gouging == 0 && report.contacts_off == 0;
   return report;
@@ -495,7 +440,7 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
     out << "none (no surface in reach of any cut position)\n";
   else
     out << mm(report.worst_gouge_mm) << " at " << name_position(report, report.worst_gouge_position) << ", point "
-        << describe(report.worst_gouge_point) << "\n";
+        << verify::describe(report.worst_gouge_point) << "\n";
   out << "  contacts off: " << report.contacts_off << "; worst contact error ";
   if (report.worst_contact_position < 0)
     out << "none (no contacts given)\n";

@@ -7,6 +7,7 @@
 #include "vcrf/mesh_surface.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
+#include "vcrf/tessellate.h"
 #include "vcrf/verifier.h"
 
 namespace vcrf {
@@ -30,18 +31,7 @@ TriangleMesh grid_mesh(F f, double x0, double x1, double y0, double y1, int n) {
   return m;
 }
 
-TriangleMesh patch_mesh(const BezierPatch& p, int n) {
-  TriangleMesh m;
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j) m.vertices.push_back(p.point(double(i) / n, double(j) / n));
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + n + 1;
-      m.triangles.push_back({a, b, b + 1});
-      m.triangles.push_back({a, b + 1, a + 1});
-    }
-  return m;
-}
+TriangleMesh patch_mesh(const BezierPatch& p, int n) { return tessellate(p, n, n); }
 
 class MeshPlane : public ::testing::TestWithParam<CutterKind> {};
 
