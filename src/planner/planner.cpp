@@ -36,10 +36,13 @@ constexpr double kPolarZoneSpacings = 3;
 /// Discrete minima offered per circular-ray search, as a multiple of the searches spent on them.
 constexpr int kStartsOffered = 4;
 /// The polar grid about P: radii (log-spaced from kNearP to the polar zone) x directions, and how many of
-/// its discrete minima start searches.
-constexpr int kPolarRadii = 12;
-constexpr int kPolarAngles = 48;
-constexpr int kPolarStarts = 4;
+/// its discrete minima start searches. Where the surface is not smooth at P (meshes, patch edges) the
+/// valleys running out from P are narrow and the grid is finer.
+struct PolarGrid {
+  int radii, angles, starts;
+};
+constexpr PolarGrid kPolarSmooth{6, 24, 2};
+constexpr PolarGrid kPolarRough{12, 48, 4};
 
 /// Orthonormal frame of the pivot: e horizontal from the tool axis towards P, t the tool axis, a = e x t.
 struct PivotFrame {
@@ -94,7 +97,8 @@ struct Planner::Impl {
         polar_zone_mm(kPolarZoneSpacings * s.samples().spacing_mm) {}
 
   PositionReport plan(const Vec2& xy, PositionKind kind, Workspace& work) const;
-  SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, Workspace& work) const;
+  SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, bool smooth_at_p,
+                            Workspace& work) const;
   /// Starts for local searches: the discrete local minima of work.cost over work.ids, best first.
   std::vector<int> starts(Workspace& work, int count) const {
     return discrete_local_minima(work.ids, work.cost, neighbours, work.by_sample, count);
@@ -144,7 +148,7 @@ Toolpath Planner::plan(const std::vector<FootprintPoint>& footprint) const {
 }
 
 SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p,
-                                         Workspace& work) const {
+                                         bool smooth_at_p, Workspace& work) const {
   const SampleSet& samples = surface.samples();
   const double max_tilt = opt.max_tilt_deg * kDeg;
   const auto turn = [&](const Vec3& s) {
@@ -161,13 +165,14 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   std::vector<Vec3> ends;
   // P's neighbourhood is scanned on a polar grid of its own, whatever the samples there say.
   std::vector<std::pair<Vec2, bool>> from_list;  // (parameter, start in polar coordinates about P)
-  for (const Vec2& uv : polar_starts(surface, p, cost_fn, kNearP, polar_zone_mm, kPolarRadii, kPolarAngles, kPolarStarts))
+  const PolarGrid grid = smooth_at_p ? kPolarSmooth : kPolarRough;
+  for (const Vec2& uv : polar_starts(surface, p, cost_fn, kNearP, polar_zone_mm, grid.radii, grid.angles, grid.starts))
     from_list.emplace_back(uv, true);
   for (int start : starts(work, kStartsOffered * opt.starts_per_search))
     from_list.emplace_back(samples.params[start], (samples.points[start] - p.p).norm() < polar_zone_mm);
   int searches = 0;
   for (const auto& [from, polar] : from_list) {
-    if (searches == opt.starts_per_search + kPolarStarts) break;
+    if (searches == opt.starts_per_search + grid.starts) break;
     const Vec3 s0 = surface.point(from);
     if (std::any_of(ends.begin(), ends.end(), [&](const Vec3& e) { return (e - s0).norm() < samples.spacing_mm; })) continue;
     ++searches;
@@ -279,7 +284,7 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind, Workspace&
   index.samples_within(frame.origin.head<2>(), 2 * cutter.ro + cutter.ri, work.ids);
   report.circular_samples = static_cast<int>(work.ids.size());
   work.cost.resize(work.ids.size());
-  SenseOutcome senses[2] = {search_sense(+1, frame, p, work), search_sense(-1, frame, p, work)};
+  SenseOutcome senses[2] = {search_sense(+1, frame, p, smooth_at_p, work), search_sense(-1, frame, p, smooth_at_p, work)};
   // Where the surface is smooth at P its limit is the closed form; the rays' own values near P carry an
   // error of order (P's position error) / r and only stand in where there is no closed form.
   if (smooth_at_p) {
