@@ -15,7 +15,7 @@ namespace vcrf {
 
 /// Which sense of rotation about the pseudo-insert axis to use when both find a contact.
 enum class TiltSense {
-  Smaller,   ///< the one with the smaller |beta| (default)
+  Smaller,   ///< the one reaching two contacts, then the smaller |beta| (default)
   Positive,  ///< only beta > 0: lowers the side of the tool opposite P
   Negative,  ///< only beta < 0
 };

@@ -205,6 +205,15 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
       out.q = r.at;
     }
   }
+  // Safety net: no sample away from P may reach the tool before the turn found. A basin whose start
+  // was not searched (more minima than --starts) would otherwise let the tool turn into it.
+  for (size_t k = 0; k < work.ids.size(); ++k) {
+    const Vec3& q = samples.points[work.ids[k]];
+    if (work.cost[k] < out.separate && (q - p.p).norm() >= kNearP) {
+      out.separate = work.cost[k];
+      out.q = SurfacePoint{q, samples.params[work.ids[k]], false};
+    }
+  }
   return out;
 }
 
@@ -313,8 +322,9 @@ PositionReport Planner::Impl::plan(const Vec2& xy, PositionKind kind, Workspace&
   for (int k = 0; k < 2; ++k) {
     if ((opt.sense == TiltSense::Positive && k == 1) || (opt.sense == TiltSense::Negative && k == 0)) continue;
     const SenseOutcome& s = senses[k];
-    const bool two = s.separate <= s.limit;
-    const Choice c{k, two ? s.separate : s.limit, two};
+    // A separate contact within the tilt tolerance of P's limit is a tie; it counts as two contacts.
+    const bool two = s.separate <= s.limit + opt.tilt_tolerance_deg * kDeg;
+    const Choice c{k, two ? std::min(s.separate, s.limit) : s.limit, two};
     if (!(c.turn <= opt.max_tilt_deg * kDeg)) continue;
     if (!best || (c.two && !best->two) || (c.two == best->two && c.turn < best->turn)) best = c;
   }
