@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs everything vcrf needs to build and test on a fresh Debian 12 machine (run as root).
+# CMake finds them as: Eigen3, CGAL, Boost (program_options), nlohmann_json, assimp, GTest.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update
