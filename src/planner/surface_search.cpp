@@ -1,7 +1,6 @@
 #include "planner/surface_search.h"
 
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <algorithm>
 

@@ -437,14 +437,10 @@ class PositionVerifier {
     const Deepest deepest = find_deepest_point(centre, pos.axis);
     out.max_penetration_mm = deepest.depth;
     out.worst_point = deepest.point;
-    out.gouge = out.max_penetration_mm > options_.tolerance_mm;
     const Vec3& hint = deepest.depth > -kInf ? deepest.point : index_.any_mesh_point();
     if (pos.p1) measure_contact(*pos.p1, centre, pos.axis, hint, out.p1_surface_mm, out.p1_tool_mm);
     if (pos.p2) measure_contact(*pos.p2, centre, pos.axis, hint, out.p2_surface_mm, out.p2_tool_mm);
-    out.has_p1 = pos.p1.has_value();
-    out.has_p2 = pos.p2.has_value();
-    const double worst_contact = std::max({out.p1_surface_mm, out.p1_tool_mm, out.p2_surface_mm, out.p2_tool_mm});
-    out.contact_off = worst_contact > options_.tolerance_mm;
+    verify::settle_verdict(pos, options_.tolerance_mm, out);
     return out;
   }
 
@@ -505,9 +501,6 @@ class PositionVerifier {
   TriangleSamples samples_;  // reused for every triangle
 };
 
-// ----------------------------------------------------------------------------------- the report
-// As in verifier.cpp, so that format_verify_report reads both reports alike.
-
 }  // namespace
 
 VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, const Cutter& cutter,
@@ -515,17 +508,10 @@ VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, con
   check_inputs(path, mesh, cutter, options);
   PositionVerifier verifier(mesh, cutter, options);
   VerifyReport report;
-  report.positions = static_cast<int>(path.positions.size());
   report.grid_u = static_cast<int>(mesh.triangles.size());
   report.grid_v = 0;
-  for (int i = 0; i < report.positions; ++i) {
-    const ToolPosition& pos = path.positions[i];
-    if (pos.kind != PositionKind::Cut) continue;
-    ++report.cut_positions;
-    report.checks.push_back(verifier.check(pos, i));
-    verify::add_to_report(report.checks.back(), report);
-  }
-  report.passed = report.gouging == 0 && report.contacts_off == 0;
+  verify::check_cut_positions(
+      path, [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); }, report);
   return report;
 }
 

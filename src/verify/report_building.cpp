@@ -68,4 +68,11 @@ void add_to_report(const PositionCheck& c, VerifyReport& report) {
   }
 }
 
+void settle_verdict(const ToolPosition& pos, double tolerance_mm, PositionCheck& c) {
+  c.gouge = c.max_penetration_mm > tolerance_mm;
+  c.has_p1 = pos.p1.has_value();
+  c.has_p2 = pos.p2.has_value();
+  c.contact_off = std::max({c.p1_surface_mm, c.p1_tool_mm, c.p2_surface_mm, c.p2_tool_mm}) > tolerance_mm;
+}
+
 }  // namespace vcrf::verify

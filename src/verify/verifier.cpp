@@ -290,13 +290,9 @@ class PositionVerifier {
     out.index = pos.index;
     const Vec3 centre = pos.tip + cutter_.ri * pos.axis;
     find_deepest_point(centre, pos.axis, out);
-    out.gouge = out.max_penetration_mm > options_.tolerance_mm;
     if (pos.p1) measure_contact(*pos.p1, centre, pos.axis, out.p1_surface_mm, out.p1_tool_mm);
     if (pos.p2) measure_contact(*pos.p2, centre, pos.axis, out.p2_surface_mm, out.p2_tool_mm);
-    out.has_p1 = pos.p1.has_value();
-    out.has_p2 = pos.p2.has_value();
-    const double worst_contact = std::max({out.p1_surface_mm, out.p1_tool_mm, out.p2_surface_mm, out.p2_tool_mm});
-    out.contact_off = worst_contact > options_.tolerance_mm;
+    verify::settle_verdict(pos, options_.tolerance_mm, out);
     return out;
   }
 
@@ -411,17 +407,10 @@ VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, con
   verify::check_inputs(path, cutter, options);
   PositionVerifier verifier(patch, cutter, options);
   VerifyReport report;
-  report.positions = static_cast<int>(path.positions.size());
   report.grid_u = verifier.grid().steps_u() + 1;
   report.grid_v = verifier.grid().steps_v() + 1;
-  for (int i = 0; i < report.positions; ++i) {
-    const ToolPosition& pos = path.positions[i];
-    if (pos.kind != PositionKind::Cut) continue;
-    ++report.cut_positions;
-    report.checks.push_back(verifier.check(pos, i));
-    verify::add_to_report(report.checks.back(), report);
-  }
-  report.passed = report.gouging == 0 && report.contacts_off == 0;
+  verify::check_cut_positions(
+      path, [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); }, report);
   return report;
 }
 
