@@ -40,7 +40,7 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
   int cuts = 0, lifts = 0;
   Range drop, tilt;
   for (const ToolPosition& p : path.positions) {
-    if (p.kind == PositionKind::Lift) {
+    if (p.kind != PositionKind::Cut) {
       ++lifts;
       continue;
     }

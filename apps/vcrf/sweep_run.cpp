@@ -14,7 +14,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void count_positions(const Toolpath& path, SweepOutcome& out) {
   for (const ToolPosition& p : path.positions) {
-    if (p.kind == PositionKind::Lift) {
+    if (p.kind != PositionKind::Cut) {
       ++out.lifts;
       continue;
     }
@@ -25,7 +25,9 @@ void count_positions(const Toolpath& path, SweepOutcome& out) {
       case ContactStatus::SingleContact: ++out.single_contact; break;
       case ContactStatus::FlatContact: ++out.flat_contact; break;
       case ContactStatus::NoSurface: ++out.no_surface; break;
-      case ContactStatus::Lift: break;
+      case ContactStatus::Blended: ++out.limited_at_p; break;  // one contact, tilted
+      case ContactStatus::Lift:
+      case ContactStatus::Link: break;
     }
   }
 }

@@ -1,15 +1,44 @@
-// A toolpath: the tool positions the planner produced, and how each was reached.
+// A toolpath: the tool positions the planner produced, how each was reached, and the moves between
+// them. Motion as data (docs/motion.md): cutting segments are runs of consecutive cut rows; links
+// (retract, rapid, approach) join them; the paper's own scheme has lift rows instead.
 #pragma once
 
+#include <map>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "vcrf/cutter.h"
 #include "vcrf/geometry.h"
 
 namespace vcrf {
 
-enum class PositionKind { Cut, Lift };
+/// What a row is, and so how the tool moves to it from the row before (docs/motion.md).
+enum class PositionKind {
+  /// A position on the part. From the cut row before it (same segment) the tool cuts at feed; the first
+  /// cut of a segment is reached from the approach row before it by a feed move along its own axis.
+  Cut,
+  /// The paper's lift positions before and after each pass (`--positions-only`): the tool vertical, the
+  /// lift clearance above its drop.
+  Lift,
+  /// Link: the tool backed off along the axis of the cut before it until the whole tool is clear.
+  Retract,
+  /// Link: a rapid move at the clearance height, to the point above the next segment's first cut on
+  /// that cut's axis (the rotaries turn during it).
+  Rapid,
+  /// Link: down along the next cut's axis, rapid, to the approach distance above it.
+  Approach,
+};
+
+/// True for the three link kinds (retract, rapid, approach).
+[[nodiscard]] constexpr bool is_link(PositionKind kind) {
+  return kind == PositionKind::Retract || kind == PositionKind::Rapid || kind == PositionKind::Approach;
+}
+
+[[nodiscard]] std::string_view to_string(PositionKind kind);
+/// @throw InputError for an unknown name.
+[[nodiscard]] PositionKind position_kind_from_string(std::string_view name);
 
 /// How a cut position's orientation was settled.
 enum class ContactStatus {
@@ -27,6 +56,12 @@ enum class ContactStatus {
   NoSurface,
   /// A lift position (not cut).
   Lift,
+  /// One contact P: the tilt was turned back towards 0 about the pseudo-insert axis (any tilt between 0
+  /// and the first-contact tilt is gouge-free) so that the axis turns smoothly; a second contact, if
+  /// there was one, is given up.
+  Blended,
+  /// A link row (retract, rapid, approach): not on the part.
+  Link,
 };
 
 [[nodiscard]] std::string_view to_string(ContactStatus status);
@@ -45,8 +80,18 @@ struct ToolPosition {
   ContactStatus status = ContactStatus::SingleContact;
 };
 
+/// Where a toolpath came from: what it was planned for, so that a later command can refuse a toolpath
+/// used with another cutter (JSON toolpaths carry it; CSV has fixed columns and does not).
+struct ToolpathProvenance {
+  std::optional<Cutter> cutter;                 ///< the cutter model and radii planned for
+  std::string surface;                          ///< the part, as named on the command line
+  std::string units = "mm";                     ///< lengths; angles are degrees
+  std::map<std::string, std::string> options;   ///< the planner's and the motion's options, by name
+};
+
 struct Toolpath {
   std::vector<ToolPosition> positions;
+  ToolpathProvenance provenance;
 };
 
 }  // namespace vcrf

@@ -55,9 +55,18 @@ int parse_int(const std::string& s, const std::string& where) {
 
 ContactStatus status_from_string(const std::string& s, const std::string& where) {
   for (ContactStatus st : {ContactStatus::TwoContacts, ContactStatus::LimitedAtP, ContactStatus::SingleContact,
-                           ContactStatus::FlatContact, ContactStatus::NoSurface, ContactStatus::Lift})
+                           ContactStatus::FlatContact, ContactStatus::NoSurface, ContactStatus::Lift,
+                           ContactStatus::Blended, ContactStatus::Link})
     if (to_string(st) == s) return st;
   throw InputError(where + ": unknown status '" + s + "'");
+}
+
+PositionKind kind_from_field(const std::string& s, const std::string& where) {
+  try {
+    return position_kind_from_string(s);
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
 }
 
 Toolpath parse_csv(const std::string& text, const std::string& origin) {
@@ -79,9 +88,7 @@ Toolpath parse_csv(const std::string& text, const std::string& origin) {
     ToolPosition p;
     p.pass = parse_int(f[0], where + " pass");
     p.index = parse_int(f[1], where + " index");
-    if (f[2] == "cut") p.kind = PositionKind::Cut;
-    else if (f[2] == "lift") p.kind = PositionKind::Lift;
-    else throw InputError(where + ": kind must be 'cut' or 'lift', found '" + f[2] + "'");
+    p.kind = kind_from_field(f[2], where);
     auto d = [&](int k) { return parse_double(f[k], where + " field " + std::to_string(k + 1)); };
     p.footprint = Vec2(d(3), d(4));
     p.tip = Vec3(d(5), d(6), d(7));
@@ -97,12 +104,49 @@ Toolpath parse_csv(const std::string& text, const std::string& origin) {
     p.p1 = point(13);
     p.p2 = point(16);
     if (p.kind == PositionKind::Lift) p.status = ContactStatus::Lift;
+    else if (is_link(p.kind)) p.status = ContactStatus::Link;
     else if (p.p2) p.status = ContactStatus::TwoContacts;
     else if (!p.p1) p.status = ContactStatus::NoSurface;
     else p.status = ContactStatus::SingleContact;
     path.positions.push_back(p);
   }
   return path;
+}
+
+ToolpathProvenance provenance_from_json(const nlohmann::json& j, const std::string& origin) {
+  ToolpathProvenance out;
+  if (j.contains("cutter") && !j["cutter"].is_null()) {
+    const auto& c = j["cutter"];
+    Cutter cutter;
+    cutter.kind = cutter_kind_from_string(c.at("model").get<std::string>());
+    cutter.ro = c.at("ro_mm").get<double>();
+    cutter.ri = c.at("ri_mm").get<double>();
+    try {
+      cutter.validate();
+    } catch (const InputError& e) {
+      throw InputError(origin + ": provenance cutter: " + e.what());
+    }
+    out.cutter = cutter;
+  }
+  out.surface = j.value("surface", std::string());
+  out.units = j.value("units", std::string("mm"));
+  if (out.units != "mm") throw InputError(origin + ": provenance units '" + out.units + "' (only mm is known)");
+  if (j.contains("options"))
+    for (const auto& [key, value] : j["options"].items()) out.options[key] = value.get<std::string>();
+  return out;
+}
+
+nlohmann::json provenance_json(const ToolpathProvenance& p) {
+  nlohmann::json j;
+  j["cutter"] = p.cutter ? nlohmann::json{{"model", std::string(to_string(p.cutter->kind))},
+                                          {"ro_mm", p.cutter->ro},
+                                          {"ri_mm", p.cutter->ri}}
+                         : nlohmann::json(nullptr);
+  j["surface"] = p.surface;
+  j["units"] = p.units;
+  j["options"] = nlohmann::json::object();
+  for (const auto& [key, value] : p.options) j["options"][key] = value;
+  return j;
 }
 
 nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
@@ -120,9 +164,7 @@ Toolpath parse_json(const std::string& text, const std::string& origin) {
       ToolPosition p;
       p.pass = j.at("pass").get<int>();
       p.index = j.at("index").get<int>();
-      const std::string kind = j.at("kind").get<std::string>();
-      if (kind != "cut" && kind != "lift") throw InputError(origin + ": kind must be 'cut' or 'lift'");
-      p.kind = kind == "cut" ? PositionKind::Cut : PositionKind::Lift;
+      p.kind = kind_from_field(j.at("kind").get<std::string>(), origin);
       auto v3 = [&](const char* key) {
         const auto& a = j.at(key);
         Vec3 v(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
@@ -141,6 +183,7 @@ Toolpath parse_json(const std::string& text, const std::string& origin) {
       p.status = status_from_string(j.at("status").get<std::string>(), origin);
       path.positions.push_back(p);
     }
+    if (doc.contains("provenance")) path.provenance = provenance_from_json(doc["provenance"], origin);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(origin + ": not a vcrf toolpath: " + e.what());
   }
@@ -157,8 +200,28 @@ std::string_view to_string(ContactStatus status) {
     case ContactStatus::FlatContact: return "flat-contact";
     case ContactStatus::NoSurface: return "no-surface";
     case ContactStatus::Lift: return "lift";
+    case ContactStatus::Blended: return "blended";
+    case ContactStatus::Link: return "link";
   }
   return "?";
+}
+
+std::string_view to_string(PositionKind kind) {
+  switch (kind) {
+    case PositionKind::Cut: return "cut";
+    case PositionKind::Lift: return "lift";
+    case PositionKind::Retract: return "retract";
+    case PositionKind::Rapid: return "rapid";
+    case PositionKind::Approach: return "approach";
+  }
+  return "?";
+}
+
+PositionKind position_kind_from_string(std::string_view name) {
+  for (PositionKind k : {PositionKind::Cut, PositionKind::Lift, PositionKind::Retract, PositionKind::Rapid,
+                         PositionKind::Approach})
+    if (to_string(k) == name) return k;
+  throw InputError("kind must be cut, lift, retract, rapid or approach, found '" + std::string(name) + "'");
 }
 
 const std::string& toolpath_csv_header() {
@@ -174,7 +237,7 @@ std::string toolpath_to_csv(const Toolpath& path) {
     return number(p->x()) + "," + number(p->y()) + "," + number(p->z());
   };
   for (const ToolPosition& p : path.positions) {
-    out += std::to_string(p.pass) + "," + std::to_string(p.index) + "," + (p.kind == PositionKind::Cut ? "cut" : "lift");
+    out += std::to_string(p.pass) + "," + std::to_string(p.index) + "," + std::string(to_string(p.kind));
     for (double x : {p.footprint.x(), p.footprint.y(), p.tip.x(), p.tip.y(), p.tip.z(), p.axis.x(), p.axis.y(),
                      p.axis.z(), p.drop_z, p.tilt_deg})
       out += "," + number(x);
@@ -189,7 +252,7 @@ std::string toolpath_to_json(const Toolpath& path) {
     nlohmann::json j;
     j["pass"] = p.pass;
     j["index"] = p.index;
-    j["kind"] = p.kind == PositionKind::Cut ? "cut" : "lift";
+    j["kind"] = std::string(to_string(p.kind));
     j["status"] = std::string(to_string(p.status));
     j["footprint"] = {p.footprint.x(), p.footprint.y()};
     j["tip"] = vec_json(p.tip);
@@ -204,6 +267,7 @@ std::string toolpath_to_json(const Toolpath& path) {
   doc["format"] = "vcrf-toolpath";
   doc["version"] = 1;
   doc["units"] = {{"length", "mm"}, {"angle", "deg"}};
+  doc["provenance"] = provenance_json(path.provenance);
   doc["positions"] = std::move(positions);
   return doc.dump(1) + "\n";  // nlohmann writes doubles with round-trip (17 significant digit) precision
 }

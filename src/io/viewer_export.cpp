@@ -105,7 +105,7 @@ ViewerData axes_view(const Toolpath& path, double length_mm) {
     d.lines.push_back({a, a + 1});
     pass.values.push_back(p.pass);
     index.values.push_back(p.index);
-    lift.values.push_back(p.kind == PositionKind::Lift ? 1 : 0);
+    lift.values.push_back(p.kind == PositionKind::Cut ? 0 : 1);
   }
   d.cell_scalars = {pass, index, lift};
   return d;
