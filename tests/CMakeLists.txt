@@ -34,7 +34,10 @@ add_executable(vcrf_tests
   sweep/sweep_shard_test.cpp
   sweep/sweep_merge_test.cpp)
 target_include_directories(vcrf_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(vcrf_tests PRIVATE VCRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Only the tests that read files of the repository see its path (the other objects stay the same in
+# every checkout, so a compiler cache shares them).
+set_source_files_properties(post/machine_test.cpp post/paper_run_round_trip_test.cpp post/gcode_test.cpp
+  post/apt_test.cpp PROPERTIES COMPILE_DEFINITIONS VCRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # CGAL only for the oracle of mesh_height_grid_test (an AABB-tree ray cast).
 target_link_libraries(vcrf_tests PRIVATE vcrf::core CGAL::CGAL GTest::gtest GTest::gtest_main vcrf_warnings)
 gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
