@@ -6,6 +6,7 @@ add_library(vcrf_core
   surface/smoothed_mesh_surface.cpp
   surface/mesh_height_grid.cpp
   surface/tessellate.cpp
+  surface/patch_xy_inverse.cpp
   sampling/shadow_index.cpp
   sampling/sample_neighbours.cpp
   tool/cutter.cpp
@@ -18,6 +19,11 @@ add_library(vcrf_core
   planner/full_grid.cpp
   planner/axial_clearance.cpp
   planner/plan_execution.cpp
+  motion/part_region.cpp
+  motion/raster_layout.cpp
+  motion/cut_segments.cpp
+  motion/links.cpp
+  motion/plan_motion.cpp
   verify/penetration.cpp
   verify/verifier.cpp
   verify/mesh_verifier.cpp

@@ -32,7 +32,8 @@ add_executable(vcrf_tests
   io/viewer_export_test.cpp
   sweep/sweep_grid_test.cpp
   sweep/sweep_shard_test.cpp
-  sweep/sweep_merge_test.cpp)
+  sweep/sweep_merge_test.cpp
+  motion/plan_motion_test.cpp)
 target_include_directories(vcrf_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 # Only the tests that read files of the repository see its path (the other objects stay the same in
 # every checkout, so a compiler cache shares them).

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <sys/resource.h>
 
 #include "cli_common.h"
@@ -13,6 +14,7 @@
 #include "post_args.h"
 #include "commands.h"
 #include "vcrf/error.h"
+#include "vcrf/motion.h"
 #include "vcrf/planner.h"
 #include "vcrf/toolpath_io.h"
 
@@ -22,10 +24,14 @@ namespace {
 constexpr const char* kUsage = R"(Usage: vcrf plan [--surface NAME|FILE] [--cutter torus|bullnose] [--ro MM] [--ri MM]
                  [--out FILE] [--format csv|json|apt|gcode] [--machine FILE.json] [footprint and accuracy options]
 
-Plans a two-contact toolpath with vertical and circular ray firing. With no options: the paper's
-convex surface, the torus Ro = 6.7, Ri = 6.0, and the paper's footprint (passes x = 0, 18, ..., 144, 150;
-y = 0, 2, ..., 150 with a lift one step before and after each pass: 760 cut positions).
-The footprint of a surface read from a file defaults to its XY bounds with the paper's steps.
+Plans a two-contact toolpath with vertical and circular ray firing, as motion a machine can run
+(docs/motion.md): raster passes over the part's outline (--raster-angle, --boundary), each clipped
+into cutting segments where the tool is on the part, joined by links (retract, rapid, approach).
+With no options: the paper's convex surface, the torus Ro = 6.7, Ri = 6.0, passes along y 18 mm
+apart (x = 0, 18, ..., 144, 150), positions 2 mm apart.
+--positions-only plans the paper's own scheme instead: every footprint point on its own (the
+paper's footprint for a built-in surface, else the part's XY bounds, with a lift one step before and
+after each pass), nothing clipped or linked.
 --format apt writes APT CL data, --format gcode 5-axis G-code for the machine file given by --machine
 (docs/post-processing.md); vcrf post converts a toolpath written earlier.)";
 
@@ -34,8 +40,16 @@ struct Range {
   void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
 };
 
+void print_motion(const MotionReport& m) {
+  std::printf("  passes         %d crossing the part, %d stations planned\n", m.passes, m.stations);
+  std::printf("  segments       %d cutting segments, %d links (retract, rapid, approach); tool %.3f mm and up while linking\n",
+              m.segments, m.links, m.clearance_z_mm);
+  std::printf("  not cut        %d off the part, %d with a contact on its edge, %d alone between them\n", m.off_part,
+              m.edge_contacts, m.short_segments);
+}
+
 void print_summary(const Toolpath& path, const std::string& surface, const Cutter& cutter, double seconds,
-                   int threads, const std::string& out) {
+                   int threads, const std::string& out, const MotionReport* motion) {
   std::map<ContactStatus, int> counts;
   int cuts = 0, lifts = 0;
   Range drop, tilt;
@@ -50,14 +64,22 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
   }
   std::printf("vcrf plan: surface %s, %s cutter Ro = %g mm, Ri = %g mm\n", surface.c_str(),
               std::string(to_string(cutter.kind)).c_str(), cutter.ro, cutter.ri);
-  std::printf("  positions      %d cut + %d lift\n", cuts, lifts);
+  if (motion) {
+    std::printf("  positions      %d cut + %d link rows\n", cuts, lifts);
+    print_motion(*motion);
+  } else {
+    std::printf("  positions      %d cut + %d lift\n", cuts, lifts);
+  }
   std::printf("  two contacts   %d\n", counts[ContactStatus::TwoContacts]);
   std::printf("  limited at P   %d   (one contact: tilted until turning further would cut in at P)\n",
               counts[ContactStatus::LimitedAtP]);
   std::printf("  single contact %d   (one contact, untilted: nothing within the maximum tilt)\n",
               counts[ContactStatus::SingleContact]);
   std::printf("  flat contact   %d   (bull-nose resting on its flat bottom)\n", counts[ContactStatus::FlatContact]);
-  std::printf("  off the part   %d\n", counts[ContactStatus::NoSurface]);
+  if (counts[ContactStatus::Blended])
+    std::printf("  blended        %d   (tilt turned back towards 0 for a smooth axis; one contact)\n",
+                counts[ContactStatus::Blended]);
+  if (!motion) std::printf("  off the part   %d\n", counts[ContactStatus::NoSurface]);
   if (drop.lo <= drop.hi) {
     std::printf("  drop_z         %.6f .. %.6f mm\n", drop.lo, drop.hi);
     std::printf("  tilt           %.4f .. %.4f deg\n", tilt.lo, tilt.hi);
@@ -67,6 +89,27 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
   rusage usage{};
   if (getrusage(RUSAGE_SELF, &usage) == 0) std::printf("  peak memory    %.1f MB\n", usage.ru_maxrss / 1024.0);
   std::printf("  written        %s\n", out.c_str());
+}
+
+/// What the toolpath was planned for: the cutter, the part and every option as given (defaults included).
+ToolpathProvenance plan_provenance(const Cutter& cutter, const std::string& surface, const po::variables_map& vm,
+                                   bool positions_only) {
+  ToolpathProvenance p;
+  p.cutter = cutter;
+  p.surface = surface;
+  p.options["scheme"] = positions_only ? "positions-only" : "motion";
+  for (const auto& [name, value] : vm) {
+    if (name == "quiet" || name == "out" || name == "format" || name == "help") continue;
+    std::ostringstream text;
+    const boost::any& v = value.value();
+    if (const auto* d = boost::any_cast<double>(&v)) text << *d;
+    else if (const auto* i = boost::any_cast<int>(&v)) text << *i;
+    else if (const auto* str = boost::any_cast<std::string>(&v)) text << *str;
+    else if (const auto* b = boost::any_cast<bool>(&v)) text << (*b ? "true" : "false");
+    else text << "set";
+    p.options[name] = text.str();
+  }
+  return p;
 }
 
 }  // namespace
@@ -88,6 +131,7 @@ int run_plan(const std::vector<std::string>& args) {
       ("out,o", po::value(&out)->default_value(out), "toolpath file to write (replaced atomically)")
       ("format", po::value(&format), "csv, json, apt or gcode (default: from the --out extension, else csv)");
   add_plan_options(desc, plan_args);
+  add_motion_options(desc, plan_args);
   add_post_options(desc, post_args);
   desc.add_options()("quiet,q", "print nothing but errors");
   po::variables_map vm;
@@ -102,19 +146,25 @@ int run_plan(const std::vector<std::string>& args) {
   prepare_post(vm, format, post_args);  // reads the machine file now: a bad one fails before planning
   const Part part = load_part(surface_spec, mesh_opt, vm.count("quiet") > 0);
   const std::unique_ptr<PartSurface> surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
-  const auto footprint = resolve_footprint(vm, plan_args, part.built_in, surface->bounds());
+  const bool positions_only = vm.count("positions-only") > 0;
+  const auto footprint = positions_only ? resolve_footprint(vm, plan_args, part.built_in, surface->bounds())
+                                        : std::vector<FootprintPoint>{};
+  const MotionOptions motion_options = positions_only ? MotionOptions{} : resolve_motion(vm, plan_args);
 
   const auto t0 = std::chrono::steady_clock::now();
   const Planner planner(*surface, cutter, plan_args.options);
   ProgressDisplay progress("vcrf plan", "positions", !vm.count("quiet"));
-  const Toolpath path = planner.plan(footprint, {plan_args.threads, [&](std::size_t done, std::size_t total) {
-                                                   progress.update(done, total);
-                                                 }});
+  const PlanExecution run{plan_args.threads, [&](std::size_t done, std::size_t total) { progress.update(done, total); }};
+  MotionReport motion;
+  Toolpath path = positions_only ? planner.plan(footprint, run)
+                                 : plan_motion(planner, *surface, cutter, motion_options, run, &motion);
   progress.finish();
+  path.provenance = plan_provenance(cutter, surface_spec, vm, positions_only);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (post) write_post_output(path, cutter, format, post_args, out);
   else write_toolpath(path, out, out_format);
-  if (!vm.count("quiet")) print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out);
+  if (!vm.count("quiet")) print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out,
+                                           positions_only ? nullptr : &motion);
   return kExitOk;
 }
 

@@ -1,5 +1,8 @@
 #include "plan_args.h"
 
+#include <fstream>
+#include <sstream>
+
 #include "vcrf/error.h"
 
 namespace vcrf::cli {
@@ -21,7 +24,74 @@ PassAxis pass_axis_from_string(const std::string& s) {
   throw InputError("unknown --pass-direction '" + s + "' (known: y, x)");
 }
 
+/// "x,y" pairs separated by ';' or newlines; '#' starts a comment.
+std::vector<Vec2> parse_polygon(const std::string& text, const std::string& origin) {
+  std::vector<Vec2> out;
+  std::string item;
+  std::istringstream in(text);
+  int line = 0;
+  while (std::getline(in, item, text.find(';') != std::string::npos ? ';' : '\n')) {
+    ++line;
+    if (const auto hash = item.find('#'); hash != std::string::npos) item.erase(hash);
+    if (item.find_first_not_of(" \t\r") == std::string::npos) continue;
+    double x = 0, y = 0;
+    char comma = 0;
+    std::istringstream pair(item);
+    if (!(pair >> x >> comma >> y) || comma != ',' || !(pair >> std::ws).eof())
+      throw InputError(origin + ": vertex " + std::to_string(line) + " '" + item + "' is not 'x,y'");
+    out.emplace_back(x, y);
+  }
+  return out;
+}
+
 }  // namespace
+
+void add_motion_options(po::options_description& desc, PlanArgs& a) {
+  MotionOptions& m = a.motion;
+  desc.add_options()
+      ("positions-only", "the paper's scheme: every footprint point planned on its own, off-part points kept, "
+       "lifts at the pass ends; no clipping to the part, no links (for comparisons with the paper)")
+      ("raster-angle", po::value(&m.raster_angle_deg), "direction of the passes, degrees from +x (default 90: along y, "
+       "or 0 with --pass-direction x)")
+      ("boundary", po::value(&a.boundary), "polygon 'x,y;x,y;...' the cut stays inside (on top of the part's outline)")
+      ("boundary-file", po::value(&a.boundary_file), "the same polygon from a file: one 'x,y' a line, # comments")
+      ("overhang", po::value(&m.overhang_mm)->default_value(m.overhang_mm, "0"),
+       "how far the tool axis may run past the part's outline along a pass, mm (negative: stays inside)")
+      ("clearance", po::value(&m.clearance_mm)->default_value(m.clearance_mm, "5"),
+       "links: the whole tool this far above the part's top between segments, mm")
+      ("approach-distance", po::value(&m.approach_mm)->default_value(m.approach_mm, "2"),
+       "links: the feed move into a segment starts this far above its first cut, mm");
+}
+
+MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& a) {
+  (void)resolve_footprint(vm, a, true, Box3{});  // settles the planner's options and checks the steps
+  MotionOptions m = a.motion;
+  m.side_step_mm = a.footprint.side_step;
+  m.forward_step_mm = a.footprint.forward_step;
+  m.zigzag = a.footprint.zigzag;
+  if (!vm.count("raster-angle")) m.raster_angle_deg = a.footprint.axis == PassAxis::Y ? 90 : 0;
+  const bool rectangle = vm.count("x-start") || vm.count("x-end") || vm.count("y-start") || vm.count("y-end");
+  if (!a.boundary.empty() + !a.boundary_file.empty() + rectangle > 1)
+    throw InputError("give one boundary: --boundary, --boundary-file or the --x-start .. --y-end rectangle");
+  if (!a.boundary.empty()) m.boundary = parse_polygon(a.boundary, "--boundary");
+  if (!a.boundary_file.empty()) {
+    std::ifstream in(a.boundary_file);
+    if (!in) throw InputError("cannot read boundary file '" + a.boundary_file + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+    m.boundary = parse_polygon(text.str(), a.boundary_file);
+  }
+  if (rectangle) {
+    const auto value = [&](const char* key) {
+      if (!vm.count(key)) throw InputError(std::string("a rectangle boundary needs all of --x-start, --x-end, --y-start, --y-end (missing --") + key + ")");
+      return vm[key].as<double>();
+    };
+    const double x0 = value("x-start"), x1 = value("x-end"), y0 = value("y-start"), y1 = value("y-end");
+    m.boundary = {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
+  }
+  m.validate();
+  return m;
+}
 
 void add_plan_options(po::options_description& desc, PlanArgs& a) {
   PlanOptions& opt = a.options;

@@ -6,6 +6,7 @@
 
 #include "cli_common.h"
 #include "vcrf/footprint.h"
+#include "vcrf/motion.h"
 #include "vcrf/planner.h"
 
 namespace vcrf::cli {
@@ -19,10 +20,22 @@ struct PlanArgs {
   std::string strategy = "refined";
   std::string mesh_model = "exact";
   int threads = 0;  ///< 0: one per hardware thread
+  // The motion layer (vcrf plan without --positions-only).
+  MotionOptions motion;
+  std::string boundary;       ///< "x,y;x,y;..." or empty
+  std::string boundary_file;  ///< one "x,y" a line, or empty
 };
 
 /// Adds the footprint, accuracy and tilt options.
 void add_plan_options(po::options_description& desc, PlanArgs& args);
+
+/// Adds the motion options of `vcrf plan` (raster angle, boundary, overhang, links, --positions-only).
+void add_motion_options(po::options_description& desc, PlanArgs& args);
+
+/// The motion options from the command line: steps, raster angle (--pass-direction when no
+/// --raster-angle is given), boundary polygon (--boundary, --boundary-file, or the rectangle of
+/// --x-start ... --y-end). Also settles args.options like resolve_footprint. @throw InputError
+[[nodiscard]] MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& args);
 
 /// The footprint to plan: the paper's for a built-in surface, else the part's XY bounds with the
 /// paper's steps, then the extents given on the command line. Also settles args.options.sense.

@@ -29,6 +29,10 @@ struct FootprintPoint {
   PositionKind kind = PositionKind::Cut;
 };
 
+/// Stations start, start + step, ... that stay below end by more than a hundredth of a step, then end
+/// itself (a station that close to end is moved onto it). Expects finite values, step > 0, end >= start.
+[[nodiscard]] std::vector<double> evenly_spaced(double start, double end, double step);
+
 /// @throw InputError for non-finite values, non-positive steps, reversed extents, or too many positions.
 [[nodiscard]] std::vector<FootprintPoint> make_footprint(const FootprintSpec& spec);
 

@@ -27,6 +27,8 @@ class MeshSurface final : public PartSurface {
   /// the mesh), which every planner cost treats as no surface. Thread-safe; its cost depends on the
   /// number of triangles in one bucket of the grid, not on the size of the mesh.
   [[nodiscard]] Vec3 point(const Vec2& xy) const override;
+  /// point(xy)'s height where there is one.
+  [[nodiscard]] std::optional<double> height_at(const Vec2& xy) const override;
   /// Meshes are not smooth: the planner takes P's limit from the rays.
   [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2&) const override { return std::nullopt; }
 

@@ -46,6 +46,10 @@ class PartSurface {
   [[nodiscard]] virtual Box3 bounds() const = 0;
   [[nodiscard]] virtual ParamDomain domain() const = 0;
 
+  /// Height of the part's upper envelope above (x, y); none where no part lies under the point (off
+  /// its outline, or in a hole). Thread-safe. The motion layer reads the part's outline from it.
+  [[nodiscard]] virtual std::optional<double> height_at(const Vec2& xy) const = 0;
+
   /// Point at a parameter inside the domain (samples().params[k] gives samples().points[k]).
   [[nodiscard]] virtual Vec3 point(const Vec2& param) const = 0;
 

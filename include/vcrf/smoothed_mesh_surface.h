@@ -26,6 +26,8 @@ class SmoothedMeshSurface final : public PartSurface {
   /// The blend of the quadrics of the triangle under (x, y); the mesh's own point where that triangle
   /// is vertical or has a vertex without a fit; z = -infinity off the mesh.
   [[nodiscard]] Vec3 point(const Vec2& xy) const override;
+  /// The mesh's own height (the part itself, not its smooth model): where the part is.
+  [[nodiscard]] std::optional<double> height_at(const Vec2& xy) const override { return exact_.height_at(xy); }
   /// The blend's derivatives, where point() uses it.
   [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2& xy) const override;
   [[nodiscard]] const PartSurface* clearance_surface() const override { return &exact_; }

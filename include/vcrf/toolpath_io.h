@@ -24,6 +24,11 @@ void write_toolpath(const Toolpath& path, const std::filesystem::path& file, Too
 /// @throw InputError naming the file and line/field on any malformed content.
 [[nodiscard]] Toolpath read_toolpath(const std::filesystem::path& file);
 
+/// Refuses a toolpath planned for another cutter: when its provenance names a cutter (JSON toolpaths
+/// do), the model and both radii must be `cutter`'s. `origin` names the file in the message.
+/// @throw InputError naming both cutters.
+void check_planned_cutter(const Toolpath& path, const Cutter& cutter, const std::string& origin);
+
 /// Parses a format name ("csv", "json"). @throw InputError otherwise.
 [[nodiscard]] ToolpathFormat toolpath_format_from_string(const std::string& name);
 

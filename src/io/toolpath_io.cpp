@@ -1,5 +1,6 @@
 #include "vcrf/toolpath_io.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -285,6 +286,19 @@ Toolpath read_toolpath(const std::filesystem::path& file) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(file.string() + ": empty toolpath file");
   return text[first] == '{' ? parse_json(text, file.string()) : parse_csv(text, file.string());
+}
+
+void check_planned_cutter(const Toolpath& path, const Cutter& cutter, const std::string& origin) {
+  const std::optional<Cutter>& planned = path.provenance.cutter;
+  if (!planned) return;
+  constexpr double kRelative = 1e-12;  // radii are written with round-trip precision
+  const auto same = [](double a, double b) { return std::abs(a - b) <= kRelative * std::max(std::abs(a), std::abs(b)); };
+  if (planned->kind == cutter.kind && same(planned->ro, cutter.ro) && same(planned->ri, cutter.ri)) return;
+  const auto describe = [](const Cutter& c) {
+    return std::string(to_string(c.kind)) + " Ro " + number(c.ro) + " mm, Ri " + number(c.ri) + " mm";
+  };
+  throw InputError(origin + ": this toolpath was planned for the " + describe(*planned) + " cutter, not the " +
+                   describe(cutter) + " given (--cutter, --ro, --ri)");
 }
 
 ToolpathFormat toolpath_format_from_string(const std::string& name) {

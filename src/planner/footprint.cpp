@@ -10,17 +10,6 @@ namespace {
 
 constexpr double kMaxPositions = 5e7;  // keeps a mistyped step from exhausting memory
 
-/// Positions start, start + step, ... that stay below end by more than a hundredth of a step, then end.
-std::vector<double> stations(double start, double end, double step) {
-  std::vector<double> out;
-  const double slack = 0.01 * step;  // a station this close to `end` is taken as `end` itself
-  const long n = static_cast<long>(std::floor((end - start + slack) / step));
-  for (long k = 0; k <= n; ++k) out.push_back(start + k * step);
-  if (out.empty() || end - out.back() > slack) out.push_back(end);
-  else out.back() = end;
-  return out;
-}
-
 void check(const char* what, double start, double end, double step) {
   std::ostringstream msg;
   if (!std::isfinite(start) || !std::isfinite(end) || !std::isfinite(step)) {
@@ -39,11 +28,21 @@ void check(const char* what, double start, double end, double step) {
 
 }  // namespace
 
+std::vector<double> evenly_spaced(double start, double end, double step) {
+  std::vector<double> out;
+  const double slack = 0.01 * step;  // a station this close to `end` is taken as `end` itself
+  const long n = static_cast<long>(std::floor((end - start + slack) / step));
+  for (long k = 0; k <= n; ++k) out.push_back(start + k * step);
+  if (out.empty() || end - out.back() > slack) out.push_back(end);
+  else out.back() = end;
+  return out;
+}
+
 std::vector<FootprintPoint> make_footprint(const FootprintSpec& spec) {
   check("across the passes (side step)", spec.across_start, spec.across_end, spec.side_step);
   check("along the passes (forward step)", spec.along_start, spec.along_end, spec.forward_step);
-  const std::vector<double> across = stations(spec.across_start, spec.across_end, spec.side_step);
-  const std::vector<double> along_cuts = stations(spec.along_start, spec.along_end, spec.forward_step);
+  const std::vector<double> across = evenly_spaced(spec.across_start, spec.across_end, spec.side_step);
+  const std::vector<double> along_cuts = evenly_spaced(spec.along_start, spec.along_end, spec.forward_step);
   if (static_cast<double>(across.size()) * along_cuts.size() > kMaxPositions)
     throw InputError("footprint has too many positions");
   std::vector<FootprintPoint> out;

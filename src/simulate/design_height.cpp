@@ -9,57 +9,21 @@
 namespace vcrf::simulate {
 namespace {
 
-constexpr double kInverseTolerance = 1e-9;  // mm: XY residual at which x(u, v), y(u, v) is inverted
-constexpr int kNewtonIterations = 40;
-constexpr int kCoarseCells = 32;             // per parameter, for starting points
 constexpr double kBarycentricSlack = 1e-12;  // points on an edge belong to both triangles
 constexpr int kMaxBucketsPerSide = 1024;
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-PatchHeight::PatchHeight(const BezierPatch& patch) : patch_(patch) {
-  for (int i = 0; i <= kCoarseCells; ++i)
-    for (int j = 0; j <= kCoarseCells; ++j) {
-      const Vec2 uv(static_cast<double>(i) / kCoarseCells, static_cast<double>(j) / kCoarseCells);
-      coarse_uv_.push_back(uv);
-      coarse_.push_back(patch.point(uv.x(), uv.y()));
-      bounds_.extend(coarse_.back());
-    }
-}
-
-bool PatchHeight::newton(double x, double y, Vec2& uv) const {
-  for (int it = 0; it < kNewtonIterations; ++it) {
-    const BezierPatch::Jet jet = patch_.jet(uv.x(), uv.y());
-    const double rx = x - jet.p.x(), ry = y - jet.p.y();
-    if (std::hypot(rx, ry) < kInverseTolerance) return true;
-    const double det = jet.su.x() * jet.sv.y() - jet.sv.x() * jet.su.y();
-    if (det == 0 || !std::isfinite(det)) return false;
-    const double du = (rx * jet.sv.y() - jet.sv.x() * ry) / det;
-    const double dv = (jet.su.x() * ry - rx * jet.su.y()) / det;
-    uv = Vec2(std::clamp(uv.x() + du, 0.0, 1.0), std::clamp(uv.y() + dv, 0.0, 1.0));
-  }
-  const Vec3 p = patch_.point(uv.x(), uv.y());
-  return std::hypot(x - p.x(), y - p.y()) < kInverseTolerance;
-}
+PatchHeight::PatchHeight(const BezierPatch& patch) : patch_(patch), inverse_(patch) {}
 
 double PatchHeight::height(double x, double y) {
-  Vec2 uv = last_uv_;
-  bool ok = last_ok_ && newton(x, y, uv);
-  if (!ok) {
-    std::size_t nearest = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < coarse_.size(); ++k) {
-      const double d = std::hypot(coarse_[k].x() - x, coarse_[k].y() - y);
-      if (d < best) best = d, nearest = k;
-    }
-    uv = coarse_uv_[nearest];
-    ok = newton(x, y, uv);
-  }
-  last_ok_ = ok;
-  if (!ok) return kNone;
-  last_uv_ = uv;
-  return patch_.point(uv.x(), uv.y()).z();
+  std::optional<Vec2> uv = last_ok_ ? invert_xy_from(patch_, x, y, last_uv_) : std::nullopt;
+  if (!uv) uv = inverse_.param_at(patch_, x, y);
+  last_ok_ = uv.has_value();
+  if (!uv) return kNone;
+  last_uv_ = *uv;
+  return patch_.point(uv->x(), uv->y()).z();
 }
 
 MeshHeight::MeshHeight(const TriangleMesh& mesh) : mesh_(mesh) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "surface/patch_xy_inverse.h"
 #include "vcrf/bezier_patch.h"
 #include "vcrf/geometry.h"
 #include "vcrf/triangle_mesh.h"
@@ -20,22 +21,18 @@ class DesignHeight {
 };
 
 /// A Bézier patch read as a height field: (u, v) with x(u, v) = x, y(u, v) = y is found by Newton's
-/// method on the 2 x 2 Jacobian [x_u x_v; y_u y_v], from the previous query's answer (grid points
-/// come in rows) or else from the nearest point of a coarse (u, v) grid; the answer is accepted when
-/// it lies in the domain and its XY is within kInverseTolerance of the query. Then z(u, v) is exact.
+/// method (surface/patch_xy_inverse.h), from the previous query's answer (grid points come in rows)
+/// or else from the nearest point of a coarse (u, v) grid. Then z(u, v) is exact.
 /// A patch that folds over itself in XY gives one of its sheets. Not thread-safe (the warm start).
 class PatchHeight final : public DesignHeight {
  public:
   explicit PatchHeight(const BezierPatch& patch);
   [[nodiscard]] double height(double x, double y) override;
-  [[nodiscard]] Box3 bounds() const override { return bounds_; }
+  [[nodiscard]] Box3 bounds() const override { return inverse_.bounds(); }
 
  private:
-  bool newton(double x, double y, Vec2& uv) const;
   const BezierPatch& patch_;
-  Box3 bounds_;
-  std::vector<Vec3> coarse_;  // points of the coarse grid
-  std::vector<Vec2> coarse_uv_;
+  PatchXYInverse inverse_;
   Vec2 last_uv_{0.5, 0.5};
   bool last_ok_ = false;
 };

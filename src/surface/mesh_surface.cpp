@@ -335,4 +335,10 @@ Vec3 MeshSurface::point(const Vec2& xy) const {
   return hit->p;
 }
 
+std::optional<double> MeshSurface::height_at(const Vec2& xy) const {
+  const auto hit = tree_->grid.top(xy.x(), xy.y());
+  if (!hit) return std::nullopt;
+  return hit->p.z();
+}
+
 }  // namespace vcrf

@@ -53,6 +53,10 @@ class HeightFieldSurface final : public PartSurface {
     return {Vec2(0, 0), Vec2(1, 1), cell, samples_.spacing_mm * 2};
   }
   [[nodiscard]] Vec3 point(const Vec2& uv) const override { return at(uv); }
+  [[nodiscard]] std::optional<double> height_at(const Vec2& xy) const override {
+    if (xy.x() < lo_.x() || xy.x() > hi_.x() || xy.y() < lo_.y() || xy.y() > hi_.y()) return std::nullopt;
+    return h_.f(xy.x(), xy.y());
+  }
 
   [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2& uv) const override {
     const Vec3 p = at(uv);

@@ -1,0 +1,110 @@
+#include "motion/raster_layout.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "vcrf/error.h"
+#include "vcrf/footprint.h"
+
+namespace vcrf {
+namespace {
+
+constexpr int kScanCells = 200;           // per side of the grid that finds the region's extent
+constexpr int kLineSamples = 200'000;     // most points scanned along one pass line
+constexpr double kEdgeTolerance = 1e-7;   // mm: where a covered stretch ends, by bisection
+constexpr int kMaxStations = 50'000'000;  // keeps a mistyped step from exhausting memory
+
+/// The point where `covered(t)` changes between t_in (covered) and t_out (not), by bisection.
+template <class Covered>
+double bisect_edge(double t_in, double t_out, Covered&& covered) {
+  for (int it = 0; it < 200 && std::abs(t_out - t_in) > kEdgeTolerance; ++it) {
+    const double mid = 0.5 * (t_in + t_out);
+    (covered(mid) ? t_in : t_out) = mid;
+  }
+  return t_in;
+}
+
+struct Extent {
+  double lo = INFINITY, hi = -INFINITY;
+  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+  [[nodiscard]] bool empty() const { return !(lo <= hi); }
+};
+
+}  // namespace
+
+RasterFrame::RasterFrame(double angle_deg) {
+  const double a = angle_deg * std::numbers::pi / 180;
+  d = Vec2(std::cos(a), std::sin(a));
+  n = Vec2(std::sin(a), -std::cos(a));  // d turned clockwise: +x for passes along +y
+}
+
+RasterLayout raster_layout(const PartRegion& region, const MotionOptions& options) {
+  const RasterFrame frame(options.raster_angle_deg);
+  const Box3& box = region.bounds();
+  // The part's box in the layout's frame (a, t) = (along n, along d).
+  Extent box_a, box_t;
+  for (double x : {box.min.x(), box.max.x()})
+    for (double y : {box.min.y(), box.max.y()}) {
+      box_a.add(frame.n.dot(Vec2(x, y)));
+      box_t.add(frame.d.dot(Vec2(x, y)));
+    }
+  const auto at = [&](double a, double t) -> Vec2 { return a * frame.n + t * frame.d; };
+
+  // 1. The region's extent across the passes: the grid's covered points, each extreme refined outwards.
+  const double cell_a = std::max((box_a.hi - box_a.lo) / kScanCells, 1e-9);
+  const double cell_t = std::max((box_t.hi - box_t.lo) / kScanCells, 1e-9);
+  Extent across;
+  for (int i = 0; i <= kScanCells; ++i)
+    for (int j = 0; j <= kScanCells; ++j) {
+      const double a = box_a.lo + i * cell_a, t = box_t.lo + j * cell_t;
+      if (!region.covers(at(a, t))) continue;
+      const auto covered_a = [&](double aa) { return region.covers(at(aa, t)); };
+      if (a < across.lo) across.add(bisect_edge(a, std::max(a - cell_a, box_a.lo - cell_a), covered_a));
+      if (a > across.hi) across.add(bisect_edge(a, std::min(a + cell_a, box_a.hi + cell_a), covered_a));
+      across.add(a);
+    }
+  if (across.empty()) throw InputError("no raster pass crosses the part (is the boundary polygon over the part?)");
+
+  // 2. Each pass line's covered stretches.
+  RasterLayout layout;
+  const double step_t = std::max({options.forward_step_mm / 4, (box_t.hi - box_t.lo) / kLineSamples, 1e-9});
+  const double t_lo = box_t.lo - step_t, t_hi = box_t.hi + step_t;
+  for (const double a : evenly_spaced(across.lo, across.hi, options.side_step_mm)) {
+    const auto covered = [&](double t) { return region.covers(at(a, t)); };
+    std::vector<std::array<double, 2>> stretches;
+    bool inside = false;
+    double start = 0, previous = t_lo;
+    for (double t = t_lo;; t = std::min(t + step_t, t_hi)) {
+      const bool c = covered(t);
+      if (c && !inside) start = bisect_edge(t, previous, covered);
+      if (!c && inside) stretches.push_back({start, bisect_edge(previous, t, covered)});
+      inside = c, previous = t;
+      if (t >= t_hi) break;
+    }
+    if (inside) stretches.push_back({start, t_hi});
+    // Overhang, then merge what now overlaps.
+    std::vector<std::array<double, 2>> merged;
+    for (auto [s0, s1] : stretches) {
+      s0 -= options.overhang_mm, s1 += options.overhang_mm;
+      if (s1 < s0) continue;
+      if (!merged.empty() && s0 <= merged.back()[1]) merged.back()[1] = std::max(merged.back()[1], s1);
+      else merged.push_back({s0, s1});
+    }
+    if (merged.empty()) continue;
+    const int pass = layout.passes++;
+    std::vector<RasterStation> line;
+    for (std::size_t k = 0; k < merged.size(); ++k)
+      for (const double t : evenly_spaced(merged[k][0], merged[k][1], options.forward_step_mm))
+        line.push_back({pass, static_cast<int>(k), at(a, t)});
+    if (options.zigzag && pass % 2 == 1) std::reverse(line.begin(), line.end());
+    layout.stations.insert(layout.stations.end(), line.begin(), line.end());
+    if (layout.stations.size() > static_cast<std::size_t>(kMaxStations))
+      throw InputError("the raster has more than " + std::to_string(kMaxStations) + " positions: steps too small?");
+  }
+  if (layout.stations.empty()) throw InputError("no raster pass crosses the part after the overhang");
+  return layout;
+}
+
+}  // namespace vcrf
