@@ -82,11 +82,10 @@ MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& a) {
     m.boundary = parse_polygon(text.str(), a.boundary_file);
   }
   if (rectangle) {
-    const auto value = [&](const char* key) {
-      if (!vm.count(key)) throw InputError(std::string("a rectangle boundary needs all of --x-start, --x-end, --y-start, --y-end (missing --") + key + ")");
-      return vm[key].as<double>();
-    };
-    const double x0 = value("x-start"), x1 = value("x-end"), y0 = value("y-start"), y1 = value("y-end");
+    constexpr double kOpen = 1e15;  // mm: a side not given is open
+    const auto value = [&](const char* key, double open) { return vm.count(key) ? vm[key].as<double>() : open; };
+    const double x0 = value("x-start", -kOpen), x1 = value("x-end", kOpen);
+    const double y0 = value("y-start", -kOpen), y1 = value("y-end", kOpen);
     m.boundary = {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
   }
   m.validate();
@@ -99,10 +98,11 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
   desc.add_options()
       ("side-step", po::value(&fp.side_step)->default_value(fp.side_step), "distance between passes, mm")
       ("forward-step", po::value(&fp.forward_step)->default_value(fp.forward_step), "distance between positions along a pass, mm")
-      ("x-start", po::value<double>(), "footprint extent: first x, mm (default 0, or the part's bounds)")
-      ("x-end", po::value<double>(), "footprint extent: last x, mm (default 150, or the part's bounds)")
-      ("y-start", po::value<double>(), "footprint extent: first y, mm")
-      ("y-end", po::value<double>(), "footprint extent: last y, mm")
+      ("x-start", po::value<double>(), "a side of the boundary rectangle (the others open if not given), mm; "
+       "with --positions-only the footprint's first x (default 0, or the part's bounds)")
+      ("x-end", po::value<double>(), "the same for the last x")
+      ("y-start", po::value<double>(), "the same for the first y")
+      ("y-end", po::value<double>(), "the same for the last y")
       ("pass-direction", po::value(&a.pass_direction)->default_value(a.pass_direction),
        "y: passes run along y, stepping over in x (the paper's); x: the other way round")
       ("zigzag", po::bool_switch(&fp.zigzag), "reverse every other pass")

@@ -65,7 +65,7 @@ RasterLayout raster_layout(const PartRegion& region, const MotionOptions& option
       if (a > across.hi) across.add(bisect_edge(a, std::min(a + cell_a, box_a.hi + cell_a), covered_a));
       across.add(a);
     }
-  if (across.empty()) throw InputError("no raster pass crosses the part (is the boundary polygon over the part?)");
+  if (across.empty()) throw InputError("the boundary lies entirely off the part: no raster pass crosses it");
 
   // 2. Each pass line's covered stretches.
   RasterLayout layout;

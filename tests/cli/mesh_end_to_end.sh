@@ -57,7 +57,7 @@ awk -v c="$coarse" -v f="$fine" 'BEGIN { exit !(f < c / 3) }' || fail "smooth mo
 # A million triangles: loads and plans the paper footprint; the summary reports the peak memory.
 "$VCRF" tessellate --surface convex --cells 708 --out "$work/million.stl" | tee "$work/tess.txt"
 grep -q "1002528 triangles" "$work/tess.txt" || fail "expected 1002528 triangles"
-"$VCRF" plan --surface "$work/million.stl" --out "$work/million.csv" > "$work/plan.txt" 2> /dev/null || fail "plan on 1M triangles"
+"$VCRF" plan --surface "$work/million.stl" --positions-only --out "$work/million.csv" > "$work/plan.txt" 2> /dev/null || fail "plan on 1M triangles"
 grep -E "positions|two contacts|time|peak memory" "$work/plan.txt"
 grep -q "760 cut" "$work/plan.txt" || fail "the million-triangle plan is not the 760-position footprint"
 peak=$(awk '/peak memory/ {print $3}' "$work/plan.txt")

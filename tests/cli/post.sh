@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 positions=780 passes=10   # the paper's footprint: 760 cut + 20 lift positions in 10 passes
 
 # APT from the planner.
-"$VCRF" plan --format apt --out "$work/paper.apt" --quiet
+"$VCRF" plan --positions-only --format apt --out "$work/paper.apt" --quiet
 [ "$(tail -1 "$work/paper.apt")" = FINI ] || fail "APT: last line is not FINI"
 [ "$(tail -2 "$work/paper.apt" | head -1)" = END ] || fail "APT: END is not before FINI"
 grep -qx "CUTTER/25.400000,6.000000,6.700000,6.000000,0.000000,0.000000,12.000000" "$work/paper.apt" || fail "APT: CUTTER"
@@ -24,7 +24,7 @@ grep -qx "MULTAX/ON" "$work/paper.apt" || fail "APT: MULTAX"
 echo "apt: $(grep -c '^GOTO/' "$work/paper.apt") GOTO records"
 
 # G-code from the planner and from a toolpath file, for both example machines.
-"$VCRF" plan --out "$work/paper.csv" --quiet
+"$VCRF" plan --positions-only --out "$work/paper.csv" --quiet
 check_gcode() {  # FILE TILT_LETTER
   local file=$1 tilt=$2
   [ "$(tail -1 "$file")" = "%" ] || fail "$file: last line is not %"
@@ -38,7 +38,7 @@ check_gcode() {  # FILE TILT_LETTER
 }
 for machine in trunnion-ac:A head-table-bc:B; do
   name=${machine%%:*} tilt=${machine##*:}
-  "$VCRF" plan --format gcode --machine "$MACHINES/$name.json" --out "$work/plan-$name.nc" --quiet
+  "$VCRF" plan --positions-only --format gcode --machine "$MACHINES/$name.json" --out "$work/plan-$name.nc" --quiet
   check_gcode "$work/plan-$name.nc" "$tilt"
   "$VCRF" post --toolpath "$work/paper.csv" --machine "$MACHINES/$name.json" --out "$work/post-$name.nc" --quiet
   check_gcode "$work/post-$name.nc" "$tilt"
