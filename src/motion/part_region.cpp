@@ -32,8 +32,7 @@ PartRegion::PartRegion(const PartSurface& part, std::vector<Vec2> boundary)
 }
 
 bool PartRegion::covers(const Vec2& xy) const {
-  if (!boundary_.empty() && !inside_polygon(boundary_, xy)) return false;
-  return part_.height_at(xy).has_value();
+  return inside_boundary(xy) && part_.height_at(xy).has_value();
 }
 
 bool PartRegion::near_part_edge(const Vec2& xy, double probe_mm) const {

@@ -20,9 +20,14 @@ class PartRegion {
   /// The part lies under `xy` and `xy` is inside the boundary (if any).
   [[nodiscard]] bool covers(const Vec2& xy) const;
 
+  /// `xy` is inside the boundary (always, without one).
+  [[nodiscard]] bool inside_boundary(const Vec2& xy) const { return boundary_.empty() || inside_polygon(boundary_, xy); }
+
   /// Some point within `probe_mm` of `xy` (eight directions) is off the part: `xy` lies on the part's
   /// edge (the boundary polygon bounds where the tool goes, not where it may touch).
   [[nodiscard]] bool near_part_edge(const Vec2& xy, double probe_mm) const;
+
+  [[nodiscard]] const PartSurface& part() const { return part_; }
 
   /// The part's XY bounds (not reduced by the boundary).
   [[nodiscard]] const Box3& bounds() const { return bounds_; }

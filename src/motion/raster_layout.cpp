@@ -11,7 +11,6 @@
 namespace vcrf {
 namespace {
 
-constexpr int kScanCells = 200;           // per side of the grid that finds the region's extent
 constexpr int kLineSamples = 200'000;     // most points scanned along one pass line
 constexpr double kEdgeTolerance = 1e-7;   // mm: where a covered stretch ends, by bisection
 constexpr int kMaxStations = 50'000'000;  // keeps a mistyped step from exhausting memory
@@ -52,19 +51,26 @@ RasterLayout raster_layout(const PartRegion& region, const MotionOptions& option
     }
   const auto at = [&](double a, double t) -> Vec2 { return a * frame.n + t * frame.d; };
 
-  // 1. The region's extent across the passes: the grid's covered points, each extreme refined outwards.
-  const double cell_a = std::max((box_a.hi - box_a.lo) / kScanCells, 1e-9);
-  const double cell_t = std::max((box_t.hi - box_t.lo) / kScanCells, 1e-9);
+  // 1. The region's extent across the passes: the part's samples inside the boundary, the extreme ones
+  //    bisected outwards (the true extreme lies within a sample spacing of a sample).
+  const SampleSet& samples = region.part().samples();
+  const double reach = 2 * samples.spacing_mm + 1e-9;
   Extent across;
-  for (int i = 0; i <= kScanCells; ++i)
-    for (int j = 0; j <= kScanCells; ++j) {
-      const double a = box_a.lo + i * cell_a, t = box_t.lo + j * cell_t;
-      if (!region.covers(at(a, t))) continue;
-      const auto covered_a = [&](double aa) { return region.covers(at(aa, t)); };
-      if (a < across.lo) across.add(bisect_edge(a, std::max(a - cell_a, box_a.lo - cell_a), covered_a));
-      if (a > across.hi) across.add(bisect_edge(a, std::min(a + cell_a, box_a.hi + cell_a), covered_a));
-      across.add(a);
-    }
+  Vec2 lowest(0, 0), highest(0, 0);
+  for (const Vec3& p : samples.points) {
+    const Vec2 xy = p.head<2>();
+    if (!std::isfinite(p.z()) || !region.inside_boundary(xy)) continue;  // a sample lies on the part
+    const double a = frame.n.dot(xy);
+    if (a < across.lo) across.lo = a, lowest = xy;
+    if (a > across.hi) across.hi = a, highest = xy;
+  }
+  if (!across.empty()) {
+    const auto outwards = [&](const Vec2& from, double sign) {
+      const auto covered = [&](double s) { return region.covers(from + s * sign * frame.n); };
+      return frame.n.dot(from) + sign * bisect_edge(0.0, reach, covered);
+    };
+    across.lo = outwards(lowest, -1), across.hi = outwards(highest, +1);
+  }
   if (across.empty()) throw InputError("the boundary lies entirely off the part: no raster pass crosses it");
 
   // 2. Each pass line's covered stretches.

@@ -28,8 +28,8 @@ struct RasterFrame {
   explicit RasterFrame(double angle_deg);
 };
 
-/// The region's extent along `n` and `d` is found on a grid of at most kScanCells^2 points, then each
-/// pass line is scanned at a quarter of the forward step (at most kLineSamples points) and every
+/// The region's extent across the passes (along `n`) comes from the part's samples inside it, the
+/// extreme ones bisected outwards (within two sample spacings); then each pass line is scanned at a quarter of the forward step (at most kLineSamples points) and every
 /// change between covered and not covered is bisected to kEdgeTolerance: stretches narrower than the
 /// scan step can be missed, and gaps narrower than it bridged (the on-part rule then drops the positions
 /// whose tool touches nothing there). Stretches are extended by the overhang (or shortened, if negative)

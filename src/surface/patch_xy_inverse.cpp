@@ -42,7 +42,8 @@ std::optional<Vec2> PatchXYInverse::param_at(const BezierPatch& patch, double x,
   std::size_t nearest = 0;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < coarse_.size(); ++k) {
-    const double d = std::hypot(coarse_[k].x() - x, coarse_[k].y() - y);
+    const double dx = coarse_[k].x() - x, dy = coarse_[k].y() - y;
+    const double d = dx * dx + dy * dy;
     if (d < best) best = d, nearest = k;
   }
   return invert_xy_from(patch, x, y, coarse_uv_[nearest]);

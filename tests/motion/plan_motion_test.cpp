@@ -71,7 +71,7 @@ TEST(RasterLayout, OnARotatedPartEveryStationIsOnItAndEveryPassEndsOnItsOutline)
       if (!first) {
         const Vec2 step = s.xy - layout.stations[k - 1].xy;
         EXPECT_NEAR(std::abs(step.dot(frame.n)), 0, 1e-9);  // along the pass
-        EXPECT_LE(step.norm(), options.forward_step_mm + 1e-9);
+        EXPECT_LE(step.norm(), 1.01 * options.forward_step_mm + 1e-9);  // evenly_spaced's last step may be 1% long
       } else if (k > 0) {
         // A side step apart; the last pass, on the far edge, may be closer.
         const double step = (s.xy - layout.stations[k - 1].xy).dot(frame.n);
