@@ -52,6 +52,8 @@ add_test(NAME cli_bad_mesh
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mesh.sh)
 add_test(NAME cli_bad_input
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh)
+add_test(NAME cli_motion
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/motion.sh)
 add_test(NAME cli_post
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> MACHINES=${PROJECT_SOURCE_DIR}/docs/machines
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/post.sh)

@@ -62,6 +62,7 @@ int run_export(const std::vector<std::string>& args) {
   const Cutter cutter = cutter_args.cutter();
   const Part part = load_part(surface_spec, mesh_opt, quiet);
   const Toolpath path = read_toolpath(toolpath_file);
+  check_planned_cutter(path, cutter, toolpath_file);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError("cannot create directory " + out_dir + ": " + ec.message());

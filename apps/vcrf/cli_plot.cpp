@@ -71,6 +71,7 @@ int run_plot(const std::vector<std::string>& args) {
   const Cutter cutter = cutter_args.cutter();
   const Part part = load_part(surface_spec, mesh_opt, quiet);
   const Toolpath path = read_toolpath(toolpath_file);
+  check_planned_cutter(path, cutter, toolpath_file);
   if (!vm.count("no-map")) sim.validate();  // before anything is written
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);

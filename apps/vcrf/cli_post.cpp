@@ -40,6 +40,7 @@ int run_post(const std::vector<std::string>& args) {
   if (!is_post_format(format)) throw InputError("--format must be apt or gcode, not '" + format + "'");
   prepare_post(vm, format, post_args);
   const Toolpath path = read_toolpath(toolpath_file);
+  check_planned_cutter(path, cutter, toolpath_file);
   write_post_output(path, cutter, format, post_args, out);
   if (!vm.count("quiet"))
     std::cout << "vcrf post: " << path.positions.size() << " positions from " << toolpath_file << " written as "

@@ -62,6 +62,7 @@ int run_verify(const std::vector<std::string>& args) {
   const Cutter cutter = cutter_args.cutter();
   const Part part = load_part(surface_spec, mesh_opt, quiet);
   const Toolpath path = read_toolpath(toolpath_file);
+  check_planned_cutter(path, cutter, toolpath_file);
   ProgressDisplay verifying("verifying", "positions", !quiet);
   opt.progress = [&](std::size_t done, std::size_t total) { verifying.update(done, total); };
   const VerifyReport report =
