@@ -18,6 +18,7 @@ add_library(vcrf_core
   planner/full_grid.cpp
   planner/axial_clearance.cpp
   planner/plan_execution.cpp
+  verify/motion.cpp
   verify/penetration.cpp
   verify/verifier.cpp
   verify/mesh_verifier.cpp

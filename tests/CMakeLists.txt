@@ -22,6 +22,7 @@ add_executable(vcrf_tests
   io/surface_io_test.cpp
   verifier_test.cpp
   mesh_verifier_test.cpp
+  verify/motion_test.cpp
   post/machine_test.cpp
   post/kinematics_test.cpp
   post/gcode_test.cpp

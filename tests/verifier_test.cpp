@@ -161,7 +161,7 @@ ToolPosition cut_at(const Vec3& tip, const Vec3& axis = Vec3(0, 0, 1)) {
   return p;
 }
 
-Toolpath path_of(std::vector<ToolPosition> positions) { return Toolpath{std::move(positions)}; }
+Toolpath path_of(std::vector<ToolPosition> positions) { return Toolpath{std::move(positions), {}}; }
 
 /// max over (u, v) of the depth, by a 300 x 300 scan of the parameter box around (u0, v0) and then a
 /// 160 x 160 scan of +-2 coarse steps around the best, with the library's own patch evaluation.
@@ -499,8 +499,8 @@ TEST(Verifier, RejectsBadPositionsAndOptions) {
   bad_lift.kind = PositionKind::Lift;
   EXPECT_THROW((void)verify_toolpath(path_of({bad_lift}), plane, torus()), InputError);
   const Toolpath ok = path_of({cut_at(Vec3(20, 20, 0))});
-  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{1e-3, 0.0, -1, {}}), InputError);
-  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{-1.0, 0.2, -1, {}}), InputError);
+  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{1e-3, 0.0, -1, {}, true}), InputError);
+  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{-1.0, 0.2, -1, {}, true}), InputError);
   EXPECT_THROW((void)verify_toolpath(ok, plane, Cutter{CutterKind::Torus, 0.0, 6.0}), InputError);
   try {
     (void)verify_toolpath(path_of({cut_at(Vec3(20, 20, 0)), long_axis}), plane, torus());

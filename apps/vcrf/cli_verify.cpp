@@ -13,20 +13,37 @@ namespace vcrf::cli {
 namespace {
 
 constexpr const char* kUsage = R"(Usage: vcrf verify --toolpath FILE [--surface NAME|FILE] [--cutter torus|bullnose] [--ro MM] [--ri MM]
-                   [--tolerance MM] [--sample-spacing MM]
+                   [--tolerance MM] [--sample-spacing MM] [--positions-only]
                    [--simulate [--grid MM] [--sub-steps N] [--map FILE.csv]]
 
-Checks every cut position of a toolpath (CSV or JSON) against the surface and the cutter solid,
-without the planner's ray code: dense sampling around each position, refinement of the worst point,
-exact penetration depth; p1 and p2 must lie on the surface and on the tool. Exits 1 if any position
-gouges deeper than the tolerance or a contact is off by more than it.
+Checks a toolpath (CSV or JSON) against the surface and the cutter solid, without the planner's ray
+code: dense sampling around each pose, refinement of the worst point, exact penetration depth.
+Every cut position is checked, and p1 and p2 must lie on the surface and on the tool. The motion is
+checked too: every move between consecutive rows of one pass and every move to or from a link row
+(retract, rapid, approach), as planned: tip linear, axis interpolated linearly and renormalised,
+measured at sub-steps that move no point of the cutter more than half the sample spacing, refined
+around the deepest (docs/verifier.md). Exits 1 if a position or a move gouges deeper than the
+tolerance, a contact is off by more than it, or the toolpath has no cut row (nothing to check).
+--positions-only: positions only, as before (the motion is not checked).
 
 --simulate also sweeps the tool along each pass (tip and axis interpolated linearly between
 consecutive cut positions) and measures, on an XY grid, the lowest point of the swept solid above the
 design surface: the largest scallop (material left, in the region between the first and last pass)
 and the largest gouge, with where they are, over the whole part and away from its edges
-(docs/simulation.md). The simulation is reported, not judged: the exit code is the verifier's.
---map writes the height map as CSV.)";
+(docs/simulation.md). A simulated gouge deeper than the tolerance in the machined region also fails
+the verdict (exit 1). --map writes the height map as CSV.)";
+
+/// The largest surface_z - envelope_z over the grid points of the machined region (-inf if none).
+MapExtreme covered_gouge(const HeightMap& map) {
+  MapExtreme worst;
+  for (int j = 0; j < map.ny; ++j)
+    for (int i = 0; i < map.nx; ++i) {
+      const std::size_t k = map.at(i, j);
+      const double gouge = -map.height(k);
+      if (map.covered[k] && gouge > worst.mm) worst = MapExtreme{gouge, Vec2(map.x(i), map.y(j)), map.pass[k]};
+    }
+  return worst;
+}
 
 }  // namespace
 
@@ -50,6 +67,7 @@ int run_verify(const std::vector<std::string>& args) {
        "planned with --mesh-model smooth")
       ("sample-spacing", po::value(&opt.sample_spacing_mm)->default_value(opt.sample_spacing_mm),
        "spacing of the verifier's dense surface samples, mm")
+      ("positions-only", "positions only, as before: do not check the motion between positions")
       ("simulate", "also simulate the machined surface: largest scallop and gouge between positions")
       ("grid", po::value(&sim.grid_mm)->default_value(sim.grid_mm), "--simulate: XY spacing of the height map, mm")
       ("sub-steps", po::value(&sim.sub_steps)->default_value(sim.sub_steps),
@@ -62,12 +80,13 @@ int run_verify(const std::vector<std::string>& args) {
   const Cutter cutter = cutter_args.cutter();
   const Part part = load_part(surface_spec, mesh_opt, quiet);
   const Toolpath path = read_toolpath(toolpath_file);
-  ProgressDisplay verifying("verifying", "positions", !quiet);
+  opt.check_motion = vm.count("positions-only") == 0;
+  ProgressDisplay verifying("verifying", opt.check_motion ? "rows and moves" : "positions", !quiet);
   opt.progress = [&](std::size_t done, std::size_t total) { verifying.update(done, total); };
   const VerifyReport report =
       part.mesh ? verify_toolpath(path, *part.mesh, cutter, opt) : verify_toolpath(path, *part.patch, cutter, opt);
   verifying.finish();
-  const bool passed = report.passed;
+  bool passed = report.passed;
   std::string simulation_text;
   if (vm.count("simulate") || !map_file.empty()) {
     ProgressDisplay display("simulating", "rows", !quiet);
@@ -78,6 +97,13 @@ int run_verify(const std::vector<std::string>& args) {
     if (!map_file.empty()) write_height_map_csv(simulated.map, map_file);
     simulation_text = format_simulation_report(simulated, sim);
     if (!map_file.empty()) simulation_text += "  height map       written to " + map_file + "\n";
+    const MapExtreme gouge = covered_gouge(simulated.map);
+    if (vm.count("simulate") && gouge.mm > opt.tolerance_mm) {
+      passed = false;
+      simulation_text += "simulation: FAILED: the swept tool gouges " + std::to_string(gouge.mm) +
+                         " mm in the machined region, deeper than the tolerance, at x " + std::to_string(gouge.xy.x()) +
+                         ", y " + std::to_string(gouge.xy.y()) + " (pass " + std::to_string(gouge.pass) + ")\n";
+    }
   }
   if (quiet) std::cout << (passed ? "PASS" : "FAIL") << "\n";
   else std::cout << format_verify_report(report, opt) << simulation_text;

@@ -16,7 +16,7 @@
 
 namespace vcrf {
 
-/// Called with the positions checked so far and the total.
+/// Called with the work done so far and the total: the positions, then (with check_motion) the moves.
 using VerifyProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct VerifyOptions {
@@ -27,6 +27,9 @@ struct VerifyOptions {
   /// surface at the other (docs/meshes.md).
   double contact_tolerance_mm = -1;
   VerifyProgress progress;  ///< may be empty
+  /// Also check the planned motion between consecutive rows (docs/verifier.md, "Motion"): tip linear,
+  /// axis interpolated linearly and renormalised. false: positions only, as before.
+  bool check_motion = true;
 };
 
 /// The verdict on one cut position.
@@ -45,6 +48,22 @@ struct PositionCheck {
   bool contact_off = false;  ///< some given contact is farther than tolerance from the surface or the tool
 };
 
+/// The verdict on one move: the planned motion between two consecutive rows (tip linear, axis nlerp,
+/// s in [0, 1] from row `from` to row `to` = from + 1), checked at sub-steps and refined in s.
+struct MoveCheck {
+  int from = 0, to = 0;            ///< indices into Toolpath::positions (file order)
+  int from_pass = 0, from_index = 0;
+  int to_pass = 0, to_index = 0;
+  /// Deepest point of the surface inside the moving cutter over s in [0, 1] (ends included); negative =
+  /// clearance; -infinity when no surface is ever within reach.
+  double max_penetration_mm = -std::numeric_limits<double>::infinity();
+  double s = 0;                    ///< where along the move the deepest pose is
+  Vec3 worst_point{0, 0, 0};       ///< surface point of max penetration
+  int poses = 0;                   ///< poses measured (sub-steps and refinement)
+  double largest_sub_step_mm = 0;  ///< bound of how far any cutter point moves between sub-steps
+  bool gouge = false;              ///< max_penetration_mm > tolerance
+};
+
 struct VerifyReport {
   int positions = 0;      ///< all positions, lifts included
   int cut_positions = 0;  ///< positions of kind Cut (lifts are skipped)
@@ -57,13 +76,27 @@ struct VerifyReport {
   double worst_contact_error_mm = 0;  ///< largest distance of a given contact to the surface or the tool
   int worst_contact_position = -1;
   int grid_u = 0, grid_v = 0;  ///< the sample grid used: grid_u x grid_v parameter samples
-  bool passed = true;          ///< no gouge and no contact off
+  /// No gouge and no contact off (positions and, if checked, motion), and some cut position checked.
+  bool passed = true;
+  /// The toolpath has no cut row at all (empty, or only lifts and links): nothing to check, not passed.
+  bool nothing_to_check = false;
   std::vector<PositionCheck> checks;  ///< one per cut position, in toolpath order
+
+  // Motion (VerifyOptions::check_motion): the moves between consecutive rows of one pass, and every move
+  // to or from a link row.
+  bool motion_checked = false;
+  int moves_checked = 0, moves_gouging = 0;
+  long long motion_poses = 0;                ///< poses measured over all moves
+  double largest_sub_step_mm = 0;            ///< the largest sub-step bound over all moves
+  double worst_motion_gouge_mm = -std::numeric_limits<double>::infinity();
+  int worst_move = -1;                       ///< index into `moves`, -1 if no move had surface in reach
+  std::vector<MoveCheck> moves;              ///< one per move checked, in toolpath order
 };
 
 /// Checks every cut position of `path`: the deepest surface point inside the cutter (dense samples
 /// around the tool, then a local search on the patch) and how far the given contacts p1, p2 lie from
-/// the surface and from the tool.
+/// the surface and from the tool; with options.check_motion, also every move (see MoveCheck) with the
+/// same depth measure at sub-steps along it, refined in s.
 /// @throw InputError for an invalid cutter or options, or a position whose axis is not unit or whose
 /// values are not finite.
 [[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
@@ -81,7 +114,7 @@ struct VerifyReport {
                                            const VerifyOptions& options = {});
 
 /// One screen of text: the verdict, the counts, the worst gouge and the worst contact with their
-/// pass/index, and the first few failing positions.
+/// pass/index, the motion's counts and worst move, and the first few failing positions and moves.
 [[nodiscard]] std::string format_verify_report(const VerifyReport& report, const VerifyOptions& options);
 
 }  // namespace vcrf

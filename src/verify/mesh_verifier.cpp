@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "verify/motion.h"
 #include "verify/penetration.h"
 #include "verify/report_building.h"
 #include "vcrf/error.h"
@@ -444,6 +445,13 @@ class PositionVerifier {
     return out;
   }
 
+  /// The deepest mesh point inside the cutter at a pose of the motion (the same search as for a
+  /// position).
+  verify::PoseDepth depth_of_pose(const Vec3& tip, const Vec3& axis) {
+    const Deepest deepest = find_deepest_point(tip + cutter_.ri * axis, axis);
+    return verify::PoseDepth{deepest.depth, deepest.point};
+  }
+
  private:
   /// Branch and bound over the tree: every triangle meeting the reach cube whose bounds could still
   /// beat the deepest point found so far is searched.
@@ -501,6 +509,14 @@ class PositionVerifier {
   TriangleSamples samples_;  // reused for every triangle
 };
 
+/// The highest z of any triangle's corner: no point of the mesh is higher.
+double highest_vertex_z(const TriangleMesh& mesh) {
+  double top = -kInf;
+  for (const std::array<int, 3>& t : mesh.triangles)
+    for (const int corner : t) top = std::max(top, mesh.vertices[corner].z());
+  return top;
+}
+
 }  // namespace
 
 VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, const Cutter& cutter,
@@ -510,8 +526,10 @@ VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, con
   VerifyReport report;
   report.grid_u = static_cast<int>(mesh.triangles.size());
   report.grid_v = 0;
-  verify::check_cut_positions(
-      path, [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); }, report, options.progress);
+  verify::check_toolpath(
+      path, cutter, options, highest_vertex_z(mesh),
+      [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); },
+      [&](const Vec3& tip, const Vec3& axis) { return verifier.depth_of_pose(tip, axis); }, report);
   return report;
 }
 

@@ -79,4 +79,28 @@ void settle_verdict(const ToolPosition& pos, const VerifyOptions& options, Posit
   c.contact_off = std::max({c.p1_surface_mm, c.p1_tool_mm, c.p2_surface_mm, c.p2_tool_mm}) > contact_mm;
 }
 
+void add_move_to_report(const MoveCheck& move, VerifyReport& report) {
+  ++report.moves_checked;
+  report.moves_gouging += move.gouge ? 1 : 0;
+  report.motion_poses += move.poses;
+  report.largest_sub_step_mm = std::max(report.largest_sub_step_mm, move.largest_sub_step_mm);
+  if (move.max_penetration_mm > report.worst_motion_gouge_mm) {
+    report.worst_motion_gouge_mm = move.max_penetration_mm;
+    report.worst_move = static_cast<int>(report.moves.size()) - 1;  // `move` was just appended
+  }
+}
+
+void settle_report(VerifyReport& report) {
+  report.nothing_to_check = report.cut_positions == 0;
+  report.passed = !report.nothing_to_check && report.gouging == 0 && report.contacts_off == 0 &&
+                  report.moves_gouging == 0;
+}
+
+std::vector<int> checked_moves(const Toolpath& path) {
+  std::vector<int> from;
+  for (int i = 0; i + 1 < static_cast<int>(path.positions.size()); ++i)
+    if (is_checked_move(path.positions[i], path.positions[i + 1])) from.push_back(i);
+  return from;
+}
+
 }  // namespace vcrf::verify

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "verify/motion.h"
 #include "verify/penetration.h"
 #include "verify/report_building.h"
 #include "vcrf/error.h"
@@ -119,6 +120,7 @@ class SampleGrid {
     return Vec2(static_cast<double>(s.a) / steps_u_, static_cast<double>(s.b) / steps_v_);
   }
   [[nodiscard]] Vec2 parameter_step() const { return Vec2(1.0 / steps_u_, 1.0 / steps_v_); }
+  [[nodiscard]] double highest_sample_z() const { return highest_sample_z_; }
 
   /// Calls visit(sample) for every sample whose horizontal distance to `xy` is at most `radius`.
   template <class Visit>
@@ -169,6 +171,7 @@ class SampleGrid {
   void bucket(std::vector<Sample> grid, double bucket_size) {
     Box3 box;
     for (const Sample& s : grid) box.extend(s.p);
+    highest_sample_z_ = box.max.z();
     origin_ = Vec2(box.min.x(), box.min.y());
     const double width = box.max.x() - box.min.x(), depth = box.max.y() - box.min.y();
     size_ = std::max({bucket_size, width / kMaxBucketsPerSide, depth / kMaxBucketsPerSide, 1e-9});
@@ -195,6 +198,7 @@ class SampleGrid {
   }
 
   int steps_u_ = 1, steps_v_ = 1;
+  double highest_sample_z_ = 0;
   Vec2 origin_{0, 0};
   double size_ = 1;
   int columns_ = 1, rows_ = 1;
@@ -289,24 +293,33 @@ class PositionVerifier {
     out.pass = pos.pass;
     out.index = pos.index;
     const Vec3 centre = pos.tip + cutter_.ri * pos.axis;
-    find_deepest_point(centre, pos.axis, out);
+    const verify::PoseDepth deepest = find_deepest_point(centre, pos.axis);
+    out.max_penetration_mm = deepest.depth;
+    out.worst_point = deepest.point;
     if (pos.p1) measure_contact(*pos.p1, centre, pos.axis, out.p1_surface_mm, out.p1_tool_mm);
     if (pos.p2) measure_contact(*pos.p2, centre, pos.axis, out.p2_surface_mm, out.p2_tool_mm);
     verify::settle_verdict(pos, options_, out);
     return out;
   }
 
+  /// The deepest surface point inside the cutter at a pose of the motion (the same search as for a
+  /// position).
+  verify::PoseDepth depth_of_pose(const Vec3& tip, const Vec3& axis) {
+    return find_deepest_point(tip + cutter_.ri * axis, axis);
+  }
+
  private:
   /// Depth of the samples within reach (every point of the cutter lies within Ro + Ri of C, so within
   /// that horizontal distance), then a pattern search from the deepest few.
-  void find_deepest_point(const Vec3& centre, const Vec3& axis, PositionCheck& out) {
+  verify::PoseDepth find_deepest_point(const Vec3& centre, const Vec3& axis) {
+    verify::PoseDepth out;
     depths_.clear();
     const std::vector<Sample>& samples = grid_.samples();
     grid_.for_each_within(Vec2(centre.x(), centre.y()), verify::cutter_reach(cutter_), [&](const Sample& s) {
       depths_.push_back(DepthAtSample{verify::penetration_depth(cutter_, centre, axis, s.p),
                                       static_cast<int>(&s - samples.data())});
     });
-    if (depths_.empty()) return;  // no surface in reach: max_penetration_mm stays -infinity
+    if (depths_.empty()) return out;  // no surface in reach: the depth stays -infinity
     auto depth_at = [&](const Vec2& uv) {
       return verify::penetration_depth(cutter_, centre, axis, evaluator_.point(uv.x(), uv.y()));
     };
@@ -314,11 +327,9 @@ class PositionVerifier {
     for (int c = 0; c < starts.count; ++c) {
       const Vec2 start = grid_.parameter(samples[starts.sample[c]]);
       const SearchResult r = maximise_on_unit_square(depth_at, start, grid_.parameter_step(), kDepthParamStep);
-      if (r.value > out.max_penetration_mm) {
-        out.max_penetration_mm = r.value;
-        out.worst_point = evaluator_.point(r.uv.x(), r.uv.y());
-      }
+      if (r.value > out.depth) out = verify::PoseDepth{r.value, evaluator_.point(r.uv.x(), r.uv.y())};
     }
+    return out;
   }
 
   void measure_contact(const Vec3& p, const Vec3& centre, const Vec3& axis, double& to_surface, double& to_tool) {
@@ -353,6 +364,16 @@ class PositionVerifier {
   PatchEvaluator evaluator_;
   std::vector<DepthAtSample> depths_;  // reused for every position
 };
+
+/// No point of the patch is higher than this: it lies in the convex hull of its control net, and every
+/// point is within the sample spacing of a sample (half a grid cell in u and in v from one, each
+/// worth at most half the spacing: the grid steps are bounded through the net, SampleGrid).
+double part_top_z(const BezierPatch& patch, const SampleGrid& grid, double spacing) {
+  double net_top = -kInf;
+  for (int i = 0; i <= patch.degree_u(); ++i)
+    for (int j = 0; j <= patch.degree_v(); ++j) net_top = std::max(net_top, patch.control_point(i, j).z());
+  return std::min(net_top, grid.highest_sample_z() + spacing);
+}
 
 // ----------------------------------------------------------------------------------- the report
 
@@ -400,6 +421,56 @@ void list_failures(std::ostringstream& out, const VerifyReport& report, bool gou
   if (total > kListedFailures) out << "    ... and " << total - kListedFailures << " more\n";
 }
 
+/// 1520 -> "1,520".
+std::string with_thousands(long long n) {
+  std::string digits = std::to_string(n < 0 ? -n : n), out;
+  for (size_t k = 0; k < digits.size(); ++k) {
+    if (k > 0 && (digits.size() - k) % 3 == 0) out += ',';
+    out += digits[k];
+  }
+  return n < 0 ? "-" + out : out;
+}
+
+/// "pass 3 index 17 and index 18 (rows 120 and 121)", or "pass 3 index 40 and pass 4 index 0 (...)".
+std::string name_move(const MoveCheck& m) {
+  std::string s = "pass " + std::to_string(m.from_pass) + " index " + std::to_string(m.from_index) + " and ";
+  if (m.to_pass != m.from_pass) s += "pass " + std::to_string(m.to_pass) + " ";
+  return s + "index " + std::to_string(m.to_index) + " (rows " + std::to_string(m.from) + " and " +
+         std::to_string(m.to) + ")";
+}
+
+std::string depth_along(const MoveCheck& m) {
+  char s_text[32];
+  std::snprintf(s_text, sizeof s_text, "%.4g", m.s);
+  return mm(m.max_penetration_mm) + " between " + name_move(m) + " at s = " + s_text + ", at " +
+         verify::describe(m.worst_point);
+}
+
+void describe_motion(std::ostringstream& out, const VerifyReport& report) {
+  if (!report.motion_checked) {
+    out << "  motion: not checked (positions only)\n";
+    return;
+  }
+  out << "  motion: " << with_thousands(report.moves_checked) << " moves checked, "
+      << with_thousands(report.moves_gouging) << " gouge; worst ";
+  if (report.worst_move < 0)
+    out << "none (no surface in reach of any move)\n";
+  else
+    out << depth_along(report.moves[report.worst_move]) << "\n";
+  out << "    (" << with_thousands(report.motion_poses) << " poses measured, sub-steps moving the cutter at most "
+      << mm(report.largest_sub_step_mm) << ")\n";
+  if (report.moves_gouging == 0) return;
+  out << "  first gouging moves:\n";
+  int listed = 0;
+  for (const MoveCheck& m : report.moves) {
+    if (!m.gouge) continue;
+    if (listed++ == kListedFailures) break;
+    out << "    depth " << depth_along(m) << "\n";
+  }
+  if (report.moves_gouging > kListedFailures)
+    out << "    ... and " << report.moves_gouging - kListedFailures << " more\n";
+}
+
 }  // namespace
 
 VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
@@ -409,8 +480,10 @@ VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, con
   VerifyReport report;
   report.grid_u = verifier.grid().steps_u() + 1;
   report.grid_v = verifier.grid().steps_v() + 1;
-  verify::check_cut_positions(
-      path, [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); }, report, options.progress);
+  verify::check_toolpath(
+      path, cutter, options, part_top_z(patch, verifier.grid(), options.sample_spacing_mm),
+      [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); },
+      [&](const Vec3& tip, const Vec3& axis) { return verifier.depth_of_pose(tip, axis); }, report);
   return report;
 }
 
@@ -421,6 +494,9 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
       << (report.grid_v == 0 ? ", mesh of " + std::to_string(report.grid_u) + " triangles"
                              : ", grid " + std::to_string(report.grid_u) + " x " + std::to_string(report.grid_v))
       << ")\n";
+  if (report.nothing_to_check)
+    out << "  nothing to check: the toolpath has no cut row (" << report.positions
+        << " rows, all lifts or links): not passed\n";
   out << "  positions " << report.positions << " (cut " << report.cut_positions << ", lift "
       << report.positions - report.cut_positions << "), checked " << report.checked << " with surface in reach, "
       << report.with_p1 << " with p1, " << report.with_p2 << " with p2\n";
@@ -436,6 +512,7 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
   else
     out << mm(report.worst_contact_error_mm) << " at " << name_position(report, report.worst_contact_position)
         << "\n";
+  describe_motion(out, report);
   list_failures(out, report, true);
   list_failures(out, report, false);
   return out.str();
