@@ -45,7 +45,8 @@ std::vector<double> sub_step_parameters(const PlannedMove& move, double core_rad
   // kPieces uniform pieces in s, each cut into as many equal sub-steps as its movement needs: the axis
   // turns faster mid-move under nlerp, so the sub-steps follow the movement, not s. A sub-step still
   // too long (the rate varies inside a piece) is halved.
-  const int pieces = move.movement(0, 1, core_radius) <= max_step_mm ? 1 : std::clamp(max_poses, 1, kPieces);
+  const double whole = move.movement(0, 1, core_radius);
+  const int pieces = std::clamp(static_cast<int>(std::ceil(whole / max_step_mm)), 1, std::clamp(max_poses, 1, kPieces));
   std::vector<double> s{0.0};
   for (int j = 0; j < pieces; ++j) {
     const double lo = static_cast<double>(j) / pieces, hi = static_cast<double>(j + 1) / pieces;

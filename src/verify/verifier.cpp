@@ -28,6 +28,11 @@ constexpr int kMaxSearchEvaluations = 20000;    // safety stop of one pattern se
 constexpr long long kMaxSamples = 40'000'000;   // refuse sample grids larger than this
 constexpr int kMaxBucketsPerSide = 2048;
 constexpr int kListedFailures = 8;              // failing positions listed by the report
+// The motion's poses, many more than the positions: fewer, shorter searches (a step of 1e-7 in (u, v)
+// is far below a micrometre on any sensible patch; depth is flat at a maximum).
+constexpr int kMotionRefinedMaxima = 2;
+constexpr double kMotionParamStep = 1e-7;
+constexpr double kShellSlackMm = 0.5;           // motion: samples re-sorted when the cutter moved this far
 
 // ---------------------------------------------------------------------------------------------- input
 
@@ -255,7 +260,8 @@ struct SearchStarts {
 
 /// Up to kRefinedMaxima samples, deepest first, each more than kMaximaSeparation grid steps (in u or
 /// v) from those already chosen.
-SearchStarts separated_deepest(const std::vector<DepthAtSample>& depths, const std::vector<Sample>& samples) {
+SearchStarts separated_deepest(const std::vector<DepthAtSample>& depths, const std::vector<Sample>& samples,
+                               int at_most = kRefinedMaxima) {
   SearchStarts chosen;
   auto near_chosen = [&](const Sample& s) {
     for (int c = 0; c < chosen.count; ++c) {
@@ -264,7 +270,7 @@ SearchStarts separated_deepest(const std::vector<DepthAtSample>& depths, const s
     }
     return false;
   };
-  while (chosen.count < kRefinedMaxima) {
+  while (chosen.count < at_most) {
     const DepthAtSample* best = nullptr;
     for (const DepthAtSample& d : depths)
       if ((best == nullptr || d.depth > best->depth) && !near_chosen(samples[d.sample])) best = &d;
@@ -302,31 +308,93 @@ class PositionVerifier {
     return out;
   }
 
-  /// The deepest surface point inside the cutter at a pose of the motion (the same search as for a
-  /// position).
+  /// The deepest surface point inside the cutter at a pose of the motion: the same search as for a
+  /// position, over the samples that can matter (MotionShell).
   verify::PoseDepth depth_of_pose(const Vec3& tip, const Vec3& axis) {
-    return find_deepest_point(tip + cutter_.ri * axis, axis);
+    const Vec3 centre = tip + cutter_.ri * axis;
+    const double reach = verify::cutter_reach(cutter_);
+    const std::vector<Sample>& samples = grid_.samples();
+    double moved = shell_.movement_from_base(tip, axis, verify::core_radius(cutter_));
+    if (!(moved <= kShellSlackMm)) {
+      rebuild_shell(tip, axis, centre);
+      moved = 0;
+    }
+    // A sample's depth grew by at most `moved` since the shell was built; those that cannot come within
+    // the sample spacing of the deepest so far are not measured (nor could they start a search that
+    // ends deeper: every surface point lies within the spacing of a sample, depth is 1-Lipschitz).
+    depths_.clear();
+    double deepest = -kInf;
+    const double margin = options_.sample_spacing_mm;
+    for (const DepthAtSample& old : shell_.samples) {
+      if (old.depth + moved < deepest - margin) break;
+      const Sample& sm = samples[old.sample];
+      const double dx = sm.p.x() - centre.x(), dy = sm.p.y() - centre.y();
+      if (dx * dx + dy * dy > reach * reach) continue;
+      const double depth = verify::penetration_depth(cutter_, centre, axis, sm.p);
+      deepest = std::max(deepest, depth);
+      depths_.push_back(DepthAtSample{depth, old.sample});
+    }
+    return refine_deepest(centre, axis, kMotionRefinedMaxima, kMotionParamStep);
   }
 
  private:
+  /// The samples within reach + kShellSlackMm of a base pose that could become the deepest or start a
+  /// search while no cutter point moves more than kShellSlackMm from it, deepest first. A pose that
+  /// moved by m: depths change by at most m, and the deepest by at least -m, so a sample more than
+  /// 2 slack + spacing below the base's deepest can never count.
+  struct MotionShell {
+    bool valid = false;
+    Vec3 tip{0, 0, 0}, axis{0, 0, 1};
+    std::vector<DepthAtSample> samples;
+    [[nodiscard]] double movement_from_base(const Vec3& t, const Vec3& a, double core_radius) const {
+      if (!valid) return kInf;
+      return (t - tip).norm() + core_radius * std::atan2(axis.cross(a).norm(), axis.dot(a));
+    }
+  };
+
+  void rebuild_shell(const Vec3& tip, const Vec3& axis, const Vec3& centre) {
+    shell_.valid = true;
+    shell_.tip = tip;
+    shell_.axis = axis;
+    shell_.samples.clear();
+    const std::vector<Sample>& samples = grid_.samples();
+    double deepest = -kInf;
+    grid_.for_each_within(Vec2(centre.x(), centre.y()), verify::cutter_reach(cutter_) + kShellSlackMm,
+                          [&](const Sample& s) {
+                            const double depth = verify::penetration_depth(cutter_, centre, axis, s.p);
+                            deepest = std::max(deepest, depth);
+                            shell_.samples.push_back(DepthAtSample{depth, static_cast<int>(&s - samples.data())});
+                          });
+    const double keep = deepest - 2 * kShellSlackMm - options_.sample_spacing_mm;
+    std::erase_if(shell_.samples, [&](const DepthAtSample& d) { return d.depth < keep; });
+    std::sort(shell_.samples.begin(), shell_.samples.end(),
+              [](const DepthAtSample& a, const DepthAtSample& b) { return a.depth > b.depth; });
+  }
+
   /// Depth of the samples within reach (every point of the cutter lies within Ro + Ri of C, so within
   /// that horizontal distance), then a pattern search from the deepest few.
   verify::PoseDepth find_deepest_point(const Vec3& centre, const Vec3& axis) {
-    verify::PoseDepth out;
     depths_.clear();
     const std::vector<Sample>& samples = grid_.samples();
     grid_.for_each_within(Vec2(centre.x(), centre.y()), verify::cutter_reach(cutter_), [&](const Sample& s) {
       depths_.push_back(DepthAtSample{verify::penetration_depth(cutter_, centre, axis, s.p),
                                       static_cast<int>(&s - samples.data())});
     });
+    return refine_deepest(centre, axis, kRefinedMaxima, kDepthParamStep);
+  }
+
+  /// A pattern search on the patch to `final_step` from the deepest few (`starts`) samples of depths_.
+  verify::PoseDepth refine_deepest(const Vec3& centre, const Vec3& axis, int starts_at_most, double final_step) {
+    verify::PoseDepth out;
+    const std::vector<Sample>& samples = grid_.samples();
     if (depths_.empty()) return out;  // no surface in reach: the depth stays -infinity
     auto depth_at = [&](const Vec2& uv) {
       return verify::penetration_depth(cutter_, centre, axis, evaluator_.point(uv.x(), uv.y()));
     };
-    const SearchStarts starts = separated_deepest(depths_, samples);
+    const SearchStarts starts = separated_deepest(depths_, samples, starts_at_most);
     for (int c = 0; c < starts.count; ++c) {
       const Vec2 start = grid_.parameter(samples[starts.sample[c]]);
-      const SearchResult r = maximise_on_unit_square(depth_at, start, grid_.parameter_step(), kDepthParamStep);
+      const SearchResult r = maximise_on_unit_square(depth_at, start, grid_.parameter_step(), final_step);
       if (r.value > out.depth) out = verify::PoseDepth{r.value, evaluator_.point(r.uv.x(), r.uv.y())};
     }
     return out;
@@ -363,6 +431,7 @@ class PositionVerifier {
   SampleGrid grid_;
   PatchEvaluator evaluator_;
   std::vector<DepthAtSample> depths_;  // reused for every position
+  MotionShell shell_;                  // for the poses of the motion
 };
 
 /// No point of the patch is higher than this: it lies in the convex hull of its control net, and every
