@@ -48,6 +48,8 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
 add_test(NAME cli_mesh_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_end_to_end.sh)
+add_test(NAME cli_verify_motion
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_motion.sh)
 add_test(NAME cli_bad_mesh
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mesh.sh)
 add_test(NAME cli_bad_input

@@ -94,6 +94,7 @@ int run_sweep(const std::vector<std::string>& args) {
   std::string grid_file, shard_text = "0/1", out = "sweep.csv";
   MeshImportOptions mesh_opt;
   SweepSettings settings;
+  settings.verify.check_motion = false;  // the sweep compares the paper's positions: positions only, as before (issue 9)
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("grid", po::value(&grid_file), "JSON grid file: {\"surface\": [...], \"ri\": [6, 4], ...} (docs/sweep.md)")

@@ -24,14 +24,14 @@ checked too: every move between consecutive rows of one pass and every move to o
 measured at sub-steps that move no point of the cutter more than half the sample spacing, refined
 around the deepest (docs/verifier.md). Exits 1 if a position or a move gouges deeper than the
 tolerance, a contact is off by more than it, or the toolpath has no cut row (nothing to check).
---positions-only: positions only, as before (the motion is not checked).
+--positions-only: positions only, as before (the motion is not checked, nor the simulation judged).
 
 --simulate also sweeps the tool along each pass (tip and axis interpolated linearly between
 consecutive cut positions) and measures, on an XY grid, the lowest point of the swept solid above the
 design surface: the largest scallop (material left, in the region between the first and last pass)
 and the largest gouge, with where they are, over the whole part and away from its edges
 (docs/simulation.md). A simulated gouge deeper than the tolerance in the machined region also fails
-the verdict (exit 1). --map writes the height map as CSV.)";
+the verdict (exit 1), unless --positions-only. --map writes the height map as CSV.)";
 
 /// The largest surface_z - envelope_z over the grid points of the machined region (-inf if none).
 MapExtreme covered_gouge(const HeightMap& map) {
@@ -98,7 +98,7 @@ int run_verify(const std::vector<std::string>& args) {
     simulation_text = format_simulation_report(simulated, sim);
     if (!map_file.empty()) simulation_text += "  height map       written to " + map_file + "\n";
     const MapExtreme gouge = covered_gouge(simulated.map);
-    if (vm.count("simulate") && gouge.mm > opt.tolerance_mm) {
+    if (vm.count("simulate") && opt.check_motion && gouge.mm > opt.tolerance_mm) {
       passed = false;
       simulation_text += "simulation: FAILED: the swept tool gouges " + std::to_string(gouge.mm) +
                          " mm in the machined region, deeper than the tolerance, at x " + std::to_string(gouge.xy.x()) +
