@@ -232,6 +232,53 @@ TEST(MotionCheck, ChordAcrossTheTopOfADomeMeshGougesThoughBothPositionsTouch) {
   expect_the_chord_across_the_top_gouges(dome_mesh(), false);
 }
 
+// A torus whose axis is tilted by t about y touches the plane z = 0 with its tip at height
+// g(t) = Ro sin t + Ri (1 - cos t) (its lowest point is Ro sin t + Ri - Ri cos t below the tip), and at
+// tip height z its depth into the half-space below the plane is g(t) - z. Tilting from 45 to 85 degrees
+// about a fixed tip x, y: g is concave there (g'' = Ri cos t - Ro sin t < 0 for tan t > Ri / Ro), so the
+// straight motion between two touching positions dips into the plane. The expected depth is the largest
+// g(t(s)) - z(s) along the nlerp, by a dense scan in s.
+double tilting_torus_depth(double t0, double t1) {
+  auto g = [](double t) { return kRo * std::sin(t) + kRi * (1 - std::cos(t)); };
+  const Vec3 a0(std::sin(t0), 0, std::cos(t0)), a1(std::sin(t1), 0, std::cos(t1));
+  double deepest = -1e300;
+  for (int k = 0; k <= 100000; ++k) {
+    const double s = k / 100000.0;
+    const Vec3 a = ((1 - s) * a0 + s * a1).normalized();
+    deepest = std::max(deepest, g(std::atan2(a.x(), a.z())) - ((1 - s) * g(t0) + s * g(t1)));
+  }
+  return deepest;
+}
+
+template <class Part>
+void expect_tilting_torus_dips(const Part& plane) {
+  const double t0 = 45 * kPi / 180, t1 = 85 * kPi / 180;
+  auto touching = [](double t) {
+    return Vec3(0, 0, kRo * std::sin(t) + kRi * (1 - std::cos(t)));
+  };
+  const Toolpath path = path_of({row(touching(t0), Vec3(std::sin(t0), 0, std::cos(t0)), 1, 4),
+                                 row(touching(t1), Vec3(std::sin(t1), 0, std::cos(t1)), 1, 5)});
+  const VerifyReport r = verify_toolpath(path, plane, torus());
+  EXPECT_LT(r.worst_gouge_mm, 1e-9);
+  EXPECT_GT(r.worst_gouge_mm, -1e-9);
+  ASSERT_EQ(r.moves.size(), 1u);
+  const double expected = tilting_torus_depth(t0, t1);
+  EXPECT_GT(expected, 0.2);
+  EXPECT_NEAR(r.moves[0].max_penetration_mm, expected, 1e-6);
+  EXPECT_NEAR(r.moves[0].worst_point.z(), 0, 1e-9);
+  EXPECT_FALSE(r.passed);
+}
+
+TEST(MotionCheck, TorusTiltingOnAPlanePatchDipsIntoIt) {
+  auto p = [](double x, double y) { return Vec3(x, y, 0); };
+  expect_tilting_torus_dips(BezierPatch({{p(-60, -60), p(-60, 60)}, {p(60, -60), p(60, 60)}}));
+}
+
+TEST(MotionCheck, TorusTiltingOnAPlaneMeshDipsIntoIt) {
+  expect_tilting_torus_dips(TriangleMesh{{Vec3(-60, -60, 0), Vec3(60, -60, 0), Vec3(60, 60, 0), Vec3(-60, 60, 0)},
+                                         {{0, 1, 2}, {0, 2, 3}}});
+}
+
 TEST(MotionCheck, LinksAreCheckedAcrossPassesAndLiftsBetweenPassesAreNot) {
   const BezierPatch dome = dome_patch();
   const double clear = kDomeTop + 20;
