@@ -36,6 +36,8 @@ add_library(vcrf_core
   post/machine_io.cpp
   post/kinematics.cpp
   post/gcode.cpp
+  post/rotary_runs.cpp
+  post/block_subdivision.cpp
   io/viewer_export.cpp
   io/plot_data.cpp
   sweep/sweep_grid.cpp

@@ -27,6 +27,7 @@ add_executable(vcrf_tests
   post/gcode_test.cpp
   post/apt_test.cpp
   post/paper_run_round_trip_test.cpp
+  post/motion_replay_test.cpp
   simulate/tool_lower_sheet_test.cpp
   simulate/simulate_test.cpp
   io/viewer_export_test.cpp

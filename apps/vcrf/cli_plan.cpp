@@ -112,8 +112,10 @@ int run_plan(const std::vector<std::string>& args) {
                                                  }});
   progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (post) write_post_output(path, cutter, format, post_args, out);
+  PostOutcome post_outcome;
+  if (post) post_outcome = write_post_output(path, cutter, format, post_args, out);
   else write_toolpath(path, out, out_format);
+  print_post_outcome(post_outcome, "vcrf plan", vm.count("quiet") > 0, std::cout, std::cerr);
   if (!vm.count("quiet")) print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out);
   return kExitOk;
 }

@@ -16,7 +16,10 @@ constexpr const char* kUsage = R"(Usage: vcrf post --toolpath FILE --out FILE [-
 Writes a toolpath (CSV or JSON, from vcrf plan) as APT CL data (GOTO/x,y,z,i,j,k with the 7-parameter
 CUTTER record) or as 5-axis G-code for the machine described by --machine (docs/post-processing.md,
 examples in docs/machines/). The format defaults from the --out extension (.apt/.cl/.cls, .nc/.ngc/.gcode).
-The output is written atomically.)";
+The output is written atomically. For G-code, every cutting segment keeps one rotary solution (split,
+with a warning, where the limits allow none), and cut blocks are subdivided until the machine's
+joint-linear interpolation keeps the tip within --linearisation-tolerance of the planned motion; the
+blocks written and added, the largest deviation left and the warnings are printed.)";
 
 }  // namespace
 
@@ -40,7 +43,8 @@ int run_post(const std::vector<std::string>& args) {
   if (!is_post_format(format)) throw InputError("--format must be apt or gcode, not '" + format + "'");
   prepare_post(vm, format, post_args);
   const Toolpath path = read_toolpath(toolpath_file);
-  write_post_output(path, cutter, format, post_args, out);
+  const PostOutcome outcome = write_post_output(path, cutter, format, post_args, out);
+  print_post_outcome(outcome, "vcrf post", vm.count("quiet") > 0, std::cout, std::cerr);
   if (!vm.count("quiet"))
     std::cout << "vcrf post: " << path.positions.size() << " positions from " << toolpath_file << " written as "
               << format << " to " << out << "\n";

@@ -1,11 +1,14 @@
 // The post-processing options shared by `vcrf plan` and `vcrf post`: APT CL data or 5-axis G-code.
 #pragma once
 
+#include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli_common.h"
 #include "vcrf/post/apt.h"
+#include "vcrf/post/gcode.h"
 #include "vcrf/post/machine.h"
 #include "vcrf/toolpath.h"
 
@@ -14,10 +17,12 @@ namespace vcrf::cli {
 struct PostArgs {
   std::string machine_file;
   AptOptions apt;
+  GcodeOptions gcode;
   std::optional<Machine> machine;  ///< read by load_machine
 };
 
-/// Adds --machine, --feed, --safe-z, --tool-height, --part-name.
+/// Adds --machine, --feed, --plunge-feed, --safe-z, --tool-height, --part-name, and for G-code
+/// --linearisation-tolerance, --axis-tolerance, --rtcp, --inverse-time.
 void add_post_options(po::options_description& desc, PostArgs& args);
 
 /// True for the formats the post writes: "apt" and "gcode".
@@ -31,8 +36,19 @@ void add_post_options(po::options_description& desc, PostArgs& args);
 /// @throw InputError when --machine is missing for gcode, given for another format, or the file is bad.
 void prepare_post(const po::variables_map& vm, const std::string& format, PostArgs& args);
 
+/// What the post reports to the user: a summary line (G-code: blocks written and added, the largest
+/// deviation left) and the warnings, each naming a location.
+struct PostOutcome {
+  std::string summary;
+  std::vector<std::string> warnings;
+};
+
 /// Writes `path` as APT or G-code to `out`, atomically. @throw InputError
-void write_post_output(const Toolpath& path, const Cutter& cutter, const std::string& format, const PostArgs& args,
-                       const std::string& out);
+[[nodiscard]] PostOutcome write_post_output(const Toolpath& path, const Cutter& cutter, const std::string& format,
+                                            const PostArgs& args, const std::string& out);
+
+/// The warnings to `err` (always, "vcrf COMMAND: warning: ..."), the summary to `out` unless quiet.
+void print_post_outcome(const PostOutcome& outcome, const std::string& command, bool quiet, std::ostream& out,
+                        std::ostream& err);
 
 }  // namespace vcrf::cli

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "post/fixed_number.h"
-#include "post/passes.h"
+#include "post/motion_groups.h"
 #include "vcrf/error.h"
 
 namespace vcrf {
@@ -61,6 +61,10 @@ std::string toolpath_to_apt(const Toolpath& path, const Cutter& cutter, const Ap
   for (const ToolPosition& p : path.positions) highest = std::max(highest, p.tip.z());
   const double safe_z = o.safe_z_mm.value_or(highest + kAptDefaultSafeClearanceMm);
 
+  if (o.plunge_feed_mm_per_min && (!(*o.plunge_feed_mm_per_min > 0) || !std::isfinite(*o.plunge_feed_mm_per_min)))
+    throw InputError("APT: the plunge feed must be a positive number");
+  const double plunge = o.plunge_feed_mm_per_min.value_or(o.cut_feed_mm_per_min);
+
   ClWriter w(o.decimals);
   w.record("$$ vcrf toolpath: two-contact positions (VCRF), " + std::string(to_string(cutter.kind)) + " cutter");
   w.record("PARTNO/" + part_name(o.part_name));
@@ -68,14 +72,25 @@ std::string toolpath_to_apt(const Toolpath& path, const Cutter& cutter, const Ap
   w.record("MULTAX/ON");
   w.record("CUTTER/" + w.n(2 * (cutter.ro + cutter.ri)) + "," + w.n(cutter.ri) + "," + w.n(cutter.ro) + "," +
            w.n(cutter.ri) + "," + w.n(0) + "," + w.n(0) + "," + w.n(h));
-  for (const auto& pass : split_into_passes(path)) {
-    w.record("$$ pass " + std::to_string(pass.front().pass));
-    w.record("RAPID");
-    w.go_to(retract_point(pass.front(), safe_z), pass.front().axis);
-    w.record("FEDRAT/" + w.n(o.cut_feed_mm_per_min) + ",MMPM");
-    for (const ToolPosition& p : pass) w.go_to(p.tip, p.axis);
-    w.record("RAPID");
-    w.go_to(retract_point(pass.back(), safe_z), pass.back().axis);
+  double feed = 0;  // the FEDRAT in force; a RAPID applies to its next GOTO only, the FEDRAT is repeated after it
+  const auto move = [&](MoveKind kind, const Vec3& tip, const Vec3& axis) {
+    if (kind == MoveKind::Rapid) {
+      w.record("RAPID");
+      feed = 0;
+    } else if (const double f = kind == MoveKind::Plunge ? plunge : o.cut_feed_mm_per_min; f != feed) {
+      w.record("FEDRAT/" + w.n(f) + ",MMPM");
+      feed = f;
+    }
+    w.go_to(tip, axis);
+  };
+  int commented_pass = -1;
+  for (const auto& group : split_into_motion_groups(path)) {
+    if (group.front().pass != commented_pass) w.record("$$ pass " + std::to_string(commented_pass = group.front().pass));
+    // From the safe height down along the first row's axis, the rows by their kinds, back up.
+    move(MoveKind::Rapid, retract_point(group.front(), safe_z), group.front().axis);
+    move(descent_to(group.front()), group.front().tip, group.front().axis);
+    for (std::size_t i = 1; i < group.size(); ++i) move(move_to(group[i - 1], group[i]), group[i].tip, group[i].axis);
+    move(MoveKind::Rapid, retract_point(group.back(), safe_z), group.back().axis);
   }
   w.record("END");
   w.record("FINI");

@@ -1,74 +1,122 @@
-// The G-code writer: inverse kinematics position by position, retracts and approaches between passes.
+// The G-code writer: motion groups (a segment and its links, or a pass of the paper's scheme), one
+// continuous rotary solution per group or split run, the safe Z between them, cut blocks subdivided
+// until the machine's joint-linear interpolation holds the planned motion (docs/post-processing.md).
 #include "vcrf/post/gcode.h"
 
+#include <cmath>
+#include <numbers>
 #include <span>
 #include <sstream>
 #include <vector>
 
+#include "post/block_subdivision.h"
 #include "post/fixed_number.h"
-#include "post/passes.h"
+#include "post/motion_groups.h"
+#include "post/rotary_runs.h"
 #include "vcrf/error.h"
 #include "vcrf/post/kinematics.h"
 
 namespace vcrf {
 namespace {
 
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
 /// A retract along a tool axis this close to horizontal (machine z component) would run far sideways
 /// before reaching the safe Z; such a machine setup is refused rather than written.
 constexpr double kMinRetractAxisZ = 0.1;
 
+/// Inverse time: a block whose tip moves less than this (a C turn in place near the singularity) is
+/// timed by its gauge point's travel instead, and no block by less than this length.
+constexpr double kMinTimedLengthMm = 1e-3;
+
 std::string where(const ToolPosition& p) {
-  return "pass " + std::to_string(p.pass) + " index " + std::to_string(p.index);
+  std::ostringstream s;
+  s << "pass " << p.pass << " index " << p.index << " (" << p.tip.x() << " " << p.tip.y() << " " << p.tip.z() << ")";
+  return s.str();
 }
 
 class ProgramWriter {
  public:
-  explicit ProgramWriter(const Machine& m) : m_(m), tilt_(tilt_axis_letter(m.family)) {}
+  ProgramWriter(const Machine& m, const GcodeOptions& o) : m_(m), o_(o), tilt_(tilt_axis_letter(m.family)) {}
 
   void comment(const std::string& text) { out_ << "(" << text << ")\n"; }
   void line(const std::string& text) { out_ << text << "\n"; }
 
-  /// A cutting move to `a` at the cut feed.
-  void cut(const MachineAxes& a) { move("G1", a, m_.cut_feed_mm_per_min); }
-
-  /// A retract or approach: G0, or G1 at the rapid feed when the machine file sets one.
-  void rapid(const MachineAxes& a, bool rotaries_only = false) {
-    if (m_.rapid_feed_mm_per_min) move("G1", a, *m_.rapid_feed_mm_per_min, rotaries_only);
-    else move("G0", a, 0, rotaries_only);
-  }
-
-  /// A rapid move of Z alone.
-  void rapid_to_z(double z) {
-    out_ << (m_.rapid_feed_mm_per_min ? "G1" : "G0") << " Z" << lin(z);
-    feed(m_.rapid_feed_mm_per_min.value_or(0));
+  /// A feed move to `a` at `feed` mm/min (with G93: F = 1 / the block's minutes at that feed).
+  void feed_move(const MachineAxes& a, double feed) {
+    if (o_.inverse_time) {
+      set_mode("G93");
+      const Vec3 tip_from = forward_kinematics(m_, last_).tip, tip_to = forward_kinematics(m_, a).tip;
+      double length = (tip_to - tip_from).norm();
+      if (length < kMinTimedLengthMm)
+        length = std::max(kMinTimedLengthMm, Vec3(a.x - last_.x, a.y - last_.y, a.z - last_.z).norm());
+      move("G1", a);
+      out_ << " F" << fixed_number(feed / length, 4) << "\n";
+      return;
+    }
+    move("G1", a);
+    feed_word(feed);
     out_ << "\n";
   }
 
+  /// A retract or approach: G0, or G1 at the rapid feed when the machine file sets one.
+  void rapid(const MachineAxes& a, bool rotaries_only = false) {
+    if (o_.inverse_time) set_mode("G94");
+    move(m_.rapid_feed_mm_per_min ? "G1" : "G0", a, rotaries_only);
+    feed_word(m_.rapid_feed_mm_per_min.value_or(0));
+    out_ << "\n";
+  }
+
+  /// A rapid move of Z alone (machine coordinates: before any tool centre point control).
+  void rapid_to_z(double z) {
+    out_ << (m_.rapid_feed_mm_per_min ? "G1" : "G0") << " Z" << lin(z);
+    feed_word(m_.rapid_feed_mm_per_min.value_or(0));
+    out_ << "\n";
+    last_.z = z;
+    ++records_;
+  }
+
+  [[nodiscard]] int records() const { return records_; }
   [[nodiscard]] std::string text() const { return out_.str(); }
 
  private:
+  void set_mode(const char* mode) {
+    if (mode_ == mode) return;
+    mode_ = mode;
+    line(mode);
+    current_feed_ = 0;  // F must be given again after a feed mode change
+  }
+
   /// The F word when the feed changes (F is modal); G0 moves have none.
-  void feed(double f) {
+  void feed_word(double f) {
     if (f > 0 && f != current_feed_) {
       out_ << " F" << fixed_number(f, 1);
       current_feed_ = f;
     }
   }
 
-  void move(const char* g, const MachineAxes& a, double f, bool rotaries_only = false) {
+  void move(const char* g, const MachineAxes& a, bool rotaries_only = false) {
     out_ << g;
-    if (!rotaries_only)
-      out_ << " X" << lin(a.x) << " Y" << lin(a.y) << " Z" << lin(a.z);
+    if (!rotaries_only) {
+      // RTCP: the tip in the part frame; otherwise the gauge point in machine coordinates.
+      const Vec3 p = o_.rtcp ? forward_kinematics(m_, a).tip : Vec3(a.x, a.y, a.z);
+      out_ << " X" << lin(p.x()) << " Y" << lin(p.y()) << " Z" << lin(p.z());
+    }
     out_ << " " << tilt_ << ang(a.tilt_deg) << " C" << ang(a.c_deg);
-    feed(f);
-    out_ << "\n";
+    if (!rotaries_only) last_ = a;
+    else last_.tilt_deg = a.tilt_deg, last_.c_deg = a.c_deg;
+    ++records_;
   }
   std::string lin(double v) const { return fixed_number(v, m_.linear_decimals); }
   std::string ang(double v) const { return fixed_number(v, m_.angular_decimals); }
 
   const Machine& m_;
+  const GcodeOptions& o_;
   char tilt_;
   double current_feed_ = 0;
+  std::string mode_ = "G94";
+  MachineAxes last_;
+  int records_ = 0;
   std::ostringstream out_;
 };
 
@@ -80,68 +128,150 @@ MachineAxes retracted(const Machine& m, const MachineAxes& a, const std::string&
   const double s = std::max(0.0, (m.safe_z_mm - a.z) / axis.z());
   MachineAxes r = a;
   r.x += s * axis.x(), r.y += s * axis.y(), r.z += s * axis.z();
+  r = rounded_as_written(m, r);
   if (const auto bad = linear_limit_violation(m, r)) throw InputError(context + ": " + *bad);
   return r;
 }
 
-InverseKinematicsResult solve(const Machine& m, const ToolPosition& p, const MachineAxes& previous) {
-  InverseKinematicsResult ik = inverse_kinematics(m, {p.tip, p.axis}, previous);
-  std::ostringstream at;
-  at << where(p) << " (tip " << p.tip.x() << " " << p.tip.y() << " " << p.tip.z() << ", axis " << p.axis.x() << " "
-     << p.axis.y() << " " << p.axis.z() << ")";
-  if (!ik.axes) throw InputError(at.str() + ": " + ik.failure);
-  if (const auto bad = linear_limit_violation(m, *ik.axes)) throw InputError(at.str() + ": " + *bad);
-  return ik;
+void check_options(const GcodeOptions& o) {
+  if (!(o.linearisation_tolerance_mm > 0) || !std::isfinite(o.linearisation_tolerance_mm))
+    throw InputError("the linearisation tolerance must be a positive number of mm");
+  if (!(o.axis_tolerance_deg > 0) || !std::isfinite(o.axis_tolerance_deg))
+    throw InputError("the axis tolerance must be a positive number of degrees");
 }
 
-/// The machine axes of a pass. Positions with the axis along C (the vertical lifts) keep C constant;
-/// those that open the pass take the C of its first tilted position, so that C turns at the safe Z
-/// before the approach rather than beside the part on the way in.
-std::vector<MachineAxes> solve_pass(const Machine& m, std::span<const ToolPosition> pass, MachineAxes previous) {
-  std::vector<MachineAxes> axes;
-  std::size_t leading_singular = 0;
-  for (const ToolPosition& p : pass) {
-    const InverseKinematicsResult ik = solve(m, p, previous);
-    if (ik.singular && leading_singular == axes.size()) ++leading_singular;
-    axes.push_back(previous = *ik.axes);
+/// The error for the first row of `rows` (from `first`) that no rotary solution within the limits holds.
+[[noreturn]] void refuse_unsolvable(const Machine& m, const ToolPosition& p, const MachineAxes& previous) {
+  const InverseKinematicsResult ik = inverse_kinematics(m, {p.tip, p.axis}, previous);
+  std::ostringstream at;
+  at << where(p) << ", axis " << p.axis.x() << " " << p.axis.y() << " " << p.axis.z();
+  throw InputError(at.str() + ": " + (ik.failure.empty() ? "no rotary solution holds it with its neighbours" : ik.failure));
+}
+
+class GcodePoster {
+ public:
+  GcodePoster(const Machine& m, const GcodeOptions& o) : m_(m), o_(o), w_(m, o) {
+    tol_.tip_mm = o.linearisation_tolerance_mm;
+    tol_.axis_rad = o.axis_tolerance_deg / kDegPerRad;
+    tol_.rtcp = o.rtcp;
   }
-  if (leading_singular > 0 && leading_singular < axes.size()) {
-    const double c = axes[leading_singular].c_deg;
-    for (std::size_t i = 0; i < leading_singular; ++i) {
-      const MachineAxes turned = linear_axes_for(m, pass[i].tip, axes[i].tilt_deg, c);
-      if (m.limits.c.contains(c) && !linear_limit_violation(m, turned)) axes[i] = turned;
+
+  void header(const Cutter& cutter) {
+    w_.line("%");
+    w_.comment("vcrf 5-axis program, machine " + (m_.name.empty() ? std::string("unnamed") : m_.name) + ", family " +
+               std::string(to_string(m_.family)));
+    w_.comment(std::string(to_string(cutter.kind)) + " cutter Ro " + fixed_number(cutter.ro, 4) + " Ri " +
+               fixed_number(cutter.ri, 4) + " mm, gauge to tip " + fixed_number(m_.tool_length_mm, 4) + " mm");
+    if (o_.rtcp) w_.comment("RTCP: X Y Z are the tool tip in the part frame; the controller does the kinematics");
+    else w_.comment("X Y Z are the spindle gauge point: no tool length compensation");
+    w_.comment("cut blocks hold the tip within " + fixed_number(o_.linearisation_tolerance_mm, 4) + " mm and the axis within " +
+               fixed_number(o_.axis_tolerance_deg, 4) + " deg of the planned motion");
+    w_.line("G21 G90 G94 G17 G49");
+    if (m_.spindle_rpm) w_.line("S" + fixed_number(*m_.spindle_rpm, 0) + " M3");
+    w_.rapid_to_z(m_.safe_z_mm);  // from wherever the program starts, straight up first
+    if (o_.rtcp) w_.line("G43.4 H1");
+  }
+
+  void group(std::span<const ToolPosition> rows) {
+    std::vector<Vec3> axes;
+    for (const ToolPosition& p : rows) axes.push_back(p.axis);
+    const std::vector<RotaryRun> runs = rotary_runs(m_, axes, previous_);
+    const std::size_t covered = runs.empty() ? 0 : runs.back().end;
+    if (covered < rows.size()) refuse_unsolvable(m_, rows[covered], runs.empty() ? previous_ : runs.back().rotaries.back());
+    if (rows.front().pass != commented_pass_) w_.comment("pass " + std::to_string(commented_pass_ = rows.front().pass));
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (r > 0) split_warning(rows, runs[r]);
+      run(rows, runs[r]);
     }
   }
-  return axes;
-}
+
+  GcodeProgram finish() {
+    if (o_.rtcp) w_.line("G49");
+    if (o_.inverse_time) w_.line("G94");
+    if (m_.spindle_rpm) w_.line("M5");
+    w_.line("M30");
+    w_.line("%");
+    report_.blocks_written = w_.records();
+    return {w_.text(), report_};
+  }
+
+ private:
+  void split_warning(std::span<const ToolPosition> rows, const RotaryRun& run) {
+    ++report_.segment_splits;
+    const ToolPosition& p = rows[run.begin];
+    std::string text = where(p) + ": no single rotary solution holds the segment within the limits: retract to "
+                       "safe Z, turn, re-approach here";
+    if (run.gap_before)
+      text += "; the cut from " + where(rows[run.begin - 1]) + " to here is NOT made (no solution holds both rows)";
+    report_.warnings.push_back(text);
+    w_.comment("split: " + text);
+  }
+
+  MachineAxes solved(const ToolPosition& p, const MachineAxes& rotaries) {
+    const MachineAxes a = rounded_as_written(m_, linear_axes_for(m_, p.tip, rotaries.tilt_deg, rotaries.c_deg));
+    if (const auto bad = linear_limit_violation(m_, a)) throw InputError(where(p) + ": " + *bad);
+    return a;
+  }
+
+  double feed_for(MoveKind kind) const {
+    return kind == MoveKind::Plunge ? m_.plunge_feed_mm_per_min.value_or(m_.cut_feed_mm_per_min) : m_.cut_feed_mm_per_min;
+  }
+
+  void run(std::span<const ToolPosition> rows, const RotaryRun& run) {
+    std::vector<MachineAxes> axes;
+    for (std::size_t i = run.begin; i < run.end; ++i) axes.push_back(solved(rows[i], run.rotaries[i - run.begin]));
+    // Turn the rotaries at the safe Z, move across above the first row along its axis, come down.
+    w_.rapid(axes.front(), /*rotaries_only=*/true);
+    w_.rapid(retracted(m_, axes.front(), "approach to " + where(rows[run.begin])));
+    const MoveKind descent = descent_to(rows[run.begin]);
+    if (descent == MoveKind::Rapid) w_.rapid(axes.front());
+    else w_.feed_move(axes.front(), feed_for(descent));
+    for (std::size_t i = run.begin + 1; i < run.end; ++i) {
+      const MoveKind kind = move_to(rows[i - 1], rows[i]);
+      const MachineAxes& to = axes[i - run.begin];
+      if (kind == MoveKind::Rapid) {
+        w_.rapid(to);
+        continue;
+      }
+      const PlannedMove move{{rows[i - 1].tip, rows[i - 1].axis}, {rows[i].tip, rows[i].axis}};
+      const SubdividedBlock block = subdivide_block(m_, move, axes[i - 1 - run.begin], to, tol_);
+      if (!block.limit_problem.empty())
+        throw InputError("the block from " + where(rows[i - 1]) + " to " + where(rows[i]) + ": " + block.limit_problem);
+      if (!block.within)
+        report_.warnings.push_back("the block from " + where(rows[i - 1]) + " to " + where(rows[i]) +
+                                   " holds the planned motion only within " + fixed_number(block.largest.tip_mm, 4) +
+                                   " mm and " + fixed_number(block.largest.axis_rad * kDegPerRad, 4) + " deg");
+      report_.blocks_added += static_cast<int>(block.records.size()) - 1;
+      report_.largest_tip_deviation_mm = std::max(report_.largest_tip_deviation_mm, block.largest.tip_mm);
+      report_.largest_axis_deviation_deg =
+          std::max(report_.largest_axis_deviation_deg, block.largest.axis_rad * kDegPerRad);
+      for (const MachineAxes& a : block.records) w_.feed_move(a, feed_for(kind));
+    }
+    // Back along the last axis to the safe Z (through the toolpath's own retract row, if any).
+    w_.rapid(previous_ = retracted(m_, axes.back(), "retract after " + where(rows[run.end - 1])));
+  }
+
+  const Machine& m_;
+  const GcodeOptions& o_;
+  ProgramWriter w_;
+  LinearisationTolerance tol_;
+  GcodeReport report_;
+  MachineAxes previous_{0, 0, 0, 0, 0};
+  int commented_pass_ = -1;
+};
 
 }  // namespace
 
+GcodeProgram post_gcode(const Toolpath& path, const Cutter& cutter, const Machine& m, const GcodeOptions& options) {
+  check_options(options);
+  GcodePoster poster(m, options);
+  poster.header(cutter);
+  for (const auto& group : split_into_motion_groups(path)) poster.group(group);
+  return poster.finish();
+}
+
 std::string toolpath_to_gcode(const Toolpath& path, const Cutter& cutter, const Machine& m) {
-  ProgramWriter w(m);
-  w.line("%");
-  w.comment("vcrf 5-axis program, machine " + (m.name.empty() ? std::string("unnamed") : m.name) + ", family " +
-            std::string(to_string(m.family)));
-  w.comment(std::string(to_string(cutter.kind)) + " cutter Ro " + fixed_number(cutter.ro, 4) + " Ri " +
-            fixed_number(cutter.ri, 4) + " mm, gauge to tip " + fixed_number(m.tool_length_mm, 4) + " mm");
-  w.comment("X Y Z are the spindle gauge point: no tool length compensation");
-  w.line("G21 G90 G94 G17 G49");
-  if (m.spindle_rpm) w.line("S" + fixed_number(*m.spindle_rpm, 0) + " M3");
-  w.rapid_to_z(m.safe_z_mm);  // from wherever the program starts, straight up first
-  MachineAxes previous{0, 0, m.safe_z_mm, 0, 0};
-  for (const auto& pass : split_into_passes(path)) {
-    w.comment("pass " + std::to_string(pass.front().pass));
-    const std::vector<MachineAxes> axes = solve_pass(m, pass, previous);
-    // Turn the rotaries at the safe Z, then come down along the pass's first axis.
-    w.rapid(axes.front(), /*rotaries_only=*/true);
-    w.rapid(retracted(m, axes.front(), "approach to " + where(pass.front())));
-    for (const MachineAxes& a : axes) w.cut(a);
-    w.rapid(previous = retracted(m, axes.back(), "retract after " + where(pass.back())));
-  }
-  if (m.spindle_rpm) w.line("M5");
-  w.line("M30");
-  w.line("%");
-  return w.text();
+  return post_gcode(path, cutter, m, GcodeOptions{}).text;
 }
 
 }  // namespace vcrf

@@ -144,6 +144,19 @@ InverseKinematicsResult inverse_kinematics(const Machine& m, const ToolPose& pos
   return result;
 }
 
+RotarySolution positive_tilt_solution(const Machine& m, const Vec3& axis) {
+  const Vec3 a = axis.normalized();
+  const double tilt = std::atan2(std::hypot(a.x(), a.y()), a.z());
+  RotarySolution s;
+  s.tilt_deg = tilt * kDegPerRad;
+  s.singular = std::sin(tilt) < kCAxisSingularTiltRad;
+  if (!s.singular) {
+    const Vec3 h = c_table_tool_axis(m, tilt);
+    s.c_deg = std::remainder((std::atan2(h.y(), h.x()) - std::atan2(a.y(), a.x())) * kDegPerRad, 360.0);
+  }
+  return s;
+}
+
 std::optional<std::string> linear_limit_violation(const Machine& m, const MachineAxes& axes) {
   const std::array<std::pair<char, std::pair<double, AxisRange>>, 3> linear = {
       {{'X', {axes.x, m.limits.x}}, {'Y', {axes.y, m.limits.y}}, {'Z', {axes.z, m.limits.z}}}};

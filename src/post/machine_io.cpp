@@ -97,8 +97,10 @@ Machine parse(const Json& doc) {
 
   const Json& feeds = required(doc, "feeds", "machine");
   if (!feeds.is_object()) throw InputError("\"feeds\" must be an object");
-  refuse_unknown_keys(feeds, {"cut_mm_per_min", "rapid_mm_per_min"}, "\"feeds\"");
+  refuse_unknown_keys(feeds, {"cut_mm_per_min", "plunge_mm_per_min", "rapid_mm_per_min"}, "\"feeds\"");
   m.cut_feed_mm_per_min = positive_number(required(feeds, "cut_mm_per_min", "\"feeds\""), "\"feeds\" \"cut_mm_per_min\"");
+  if (feeds.contains("plunge_mm_per_min"))
+    m.plunge_feed_mm_per_min = positive_number(feeds["plunge_mm_per_min"], "\"feeds\" \"plunge_mm_per_min\"");
   if (feeds.contains("rapid_mm_per_min"))
     m.rapid_feed_mm_per_min = positive_number(feeds["rapid_mm_per_min"], "\"feeds\" \"rapid_mm_per_min\"");
   if (doc.contains("spindle_rpm")) m.spindle_rpm = positive_number(doc["spindle_rpm"], "\"spindle_rpm\"");

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # vcrf plan --format apt|gcode and vcrf post on the paper's default case, with both example machines:
-# the files are complete (last lines), one record per position, C never turns by more than half a turn
-# between records; bad post options are refused with exit 2 and no file left behind.
+# the files are complete (last lines), at least one record per position (subdivision adds more), C never
+# turns by more than half a turn between records, the summary names the blocks added and the largest
+# deviation within the tolerance; --rtcp and --inverse-time; bad post options are refused with exit 2 and
+# no file left behind.
 set -euo pipefail
 VCRF=${VCRF:?set VCRF to the vcrf binary}
 MACHINES=${MACHINES:?set MACHINES to docs/machines}
@@ -29,7 +31,7 @@ check_gcode() {  # FILE TILT_LETTER
   local file=$1 tilt=$2
   [ "$(tail -1 "$file")" = "%" ] || fail "$file: last line is not %"
   [ "$(tail -2 "$file" | head -1)" = M30 ] || fail "$file: M30 is not the last block"
-  [ "$(grep -c '^G1 ' "$file")" -eq $positions ] || fail "$file: $(grep -c '^G1 ' "$file") G1 records, expected $positions"
+  [ "$(grep -c '^G1 ' "$file")" -gt $positions ] || fail "$file: $(grep -c '^G1 ' "$file") G1 records, expected more than $positions"
   grep -q "^G1 X[-0-9.]* Y[-0-9.]* Z[-0-9.]* $tilt[-0-9.]* C[-0-9.]*" "$file" || fail "$file: no full 5-axis record"
   awk '/^G[01] / { for (i = 2; i <= NF; i++) if (substr($i, 1, 1) == "C") c = substr($i, 2) + 0;
                    if (seen && (c - last > 180.0001 || last - c > 180.0001)) { print "C jumps " last " -> " c; bad = 1 }
@@ -40,10 +42,21 @@ for machine in trunnion-ac:A head-table-bc:B; do
   name=${machine%%:*} tilt=${machine##*:}
   "$VCRF" plan --format gcode --machine "$MACHINES/$name.json" --out "$work/plan-$name.nc" --quiet
   check_gcode "$work/plan-$name.nc" "$tilt"
-  "$VCRF" post --toolpath "$work/paper.csv" --machine "$MACHINES/$name.json" --out "$work/post-$name.nc" --quiet
+  "$VCRF" post --toolpath "$work/paper.csv" --machine "$MACHINES/$name.json" --out "$work/post-$name.nc" > "$work/post.out"
   check_gcode "$work/post-$name.nc" "$tilt"
+  grep -q "blocks written, [0-9]* added by subdividing" "$work/post.out" || { cat "$work/post.out"; fail "post $name: no summary"; }
+  awk '{ for (i = 1; i < NF; i++) if ($i == "tip") { if ($(i + 1) + 0 > 0.01) bad = 1; seen = 1 } } END { exit !seen || bad }' \
+    "$work/post.out" || { cat "$work/post.out"; fail "post $name: largest tip deviation over 0.01 mm"; }
   echo "gcode $name: $(grep -c '^G1 ' "$work/plan-$name.nc") G1 records from plan and from post"
 done
+"$VCRF" post --toolpath "$work/paper.csv" --machine "$MACHINES/trunnion-ac.json" --rtcp --inverse-time \
+  --linearisation-tolerance 0.005 --out "$work/rtcp.nc" --quiet
+grep -qx "G43.4 H1" "$work/rtcp.nc" || fail "rtcp: no G43.4 H1"
+grep -qx "G93" "$work/rtcp.nc" || fail "inverse time: no G93"
+[ "$(tail -5 "$work/rtcp.nc" | head -1)" = G49 ] || fail "rtcp: G49 is not before G94 M5 M30 %"
+awk '/^G93$/ { g93 = 1 } /^G94$/ { g93 = 0 } /^G1 / && g93 && !/ F[0-9.]+$/ { bad = 1 } END { exit bad }' "$work/rtcp.nc" \
+  || fail "inverse time: a G93 block without F"
+echo "rtcp + inverse time: $(grep -c '^G1 ' "$work/rtcp.nc") G1 records"
 "$VCRF" post --toolpath "$work/paper.csv" --out "$work/post.apt" --quiet
 [ "$(grep -c '^GOTO/' "$work/post.apt")" -eq $((positions + 2 * passes)) ] || fail "post APT: GOTO count"
 
@@ -70,5 +83,7 @@ expect_refusal "unknown family" "unknown kinematic family" "$work/x.nc" \
   post --toolpath "$work/paper.csv" --machine "$work/bad-family.json" --out "$work/x.nc"
 expect_refusal "tilt out of limits" "no rotary solution within the limits: A" "$work/x.nc" \
   post --toolpath "$work/paper.csv" --machine "$work/tight-a.json" --out "$work/x.nc"
+expect_refusal "zero tolerance" "linearisation-tolerance must be a positive" "$work/x.nc" \
+  post --toolpath "$work/paper.csv" --machine "$MACHINES/trunnion-ac.json" --linearisation-tolerance 0 --out "$work/x.nc"
 expect_refusal "not a post format" "must be apt or gcode" "$work/x.csv" post --toolpath "$work/paper.csv" --out "$work/x.csv"
 echo "post: all checks passed"

@@ -13,7 +13,8 @@ namespace vcrf::test {
 struct GcodeMotion {
   int g = 0;  ///< 0 or 1
   MachineAxes axes;
-  double feed = 0;  ///< modal F
+  double feed = 0;  ///< modal F (with G93: 1 / minutes of this block)
+  bool inverse_time = false;  ///< G93 in force
 };
 
 inline std::vector<GcodeMotion> read_gcode_motions(const std::string& program) {
@@ -22,6 +23,8 @@ inline std::vector<GcodeMotion> read_gcode_motions(const std::string& program) {
   std::istringstream lines(program);
   std::string line;
   while (std::getline(lines, line)) {
+    if (line == "G93") state.inverse_time = true;
+    if (line == "G94") state.inverse_time = false;
     if (line.rfind("G0 ", 0) != 0 && line.rfind("G1 ", 0) != 0) continue;
     std::istringstream words(line);
     std::string w;
@@ -44,7 +47,7 @@ inline std::vector<GcodeMotion> read_gcode_motions(const std::string& program) {
   return out;
 }
 
-/// The G1 records only: with no rapid feed in the machine file, one per toolpath position.
+/// The G1 records only: with no rapid feed in the machine file, the feed moves.
 inline std::vector<GcodeMotion> cutting_motions(const std::string& program) {
   std::vector<GcodeMotion> cuts;
   for (const GcodeMotion& m : read_gcode_motions(program))

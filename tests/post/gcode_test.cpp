@@ -4,6 +4,7 @@
 
 #include "post/gcode_reader.h"
 #include "post/golden_file.h"
+#include "post/machine_replay.h"
 #include "post/test_machines.h"
 #include "post/tiny_toolpath.h"
 #include "vcrf/error.h"
@@ -42,29 +43,41 @@ TEST(Gcode, TinyToolpathOnAHeadTableMatchesTheGoldenFile) {
 
 TEST(Gcode, PassesAreJoinedByARetractARotationAndAnApproachAtSafeZ) {
   const Machine m = plain_trunnion();
-  const std::vector<test::GcodeMotion> moves = test::read_gcode_motions(toolpath_to_gcode(test::tiny_toolpath(), Cutter{}, m));
-  // G0 Z, then per pass: G0 rotaries, G0 approach, the G1 positions, G0 retract.
-  ASSERT_EQ(moves.size(), 1u + (3 + 4) + (3 + 3));
-  for (std::size_t i : {0u, 1u, 2u, 7u, 8u, 9u, 13u}) {
+  const Toolpath path = test::tiny_toolpath();
+  const test::Replay r = test::replay(m, path, toolpath_to_gcode(path, Cutter{}, m), false);
+  ASSERT_TRUE(r.problem.empty()) << r.problem;
+  const auto& moves = r.records;
+  // G0 Z, then per pass: G0 rotaries, G0 above the first row, G1 down to it, the rows (with the
+  // intermediate poses of subdivision between them), G0 retract.
+  for (std::size_t i : {std::size_t{0}, std::size_t{1}, std::size_t{2}, r.row_record[3] + 1, r.row_record[3] + 2,
+                        r.row_record[3] + 3, r.row_record.back() + 1}) {
     EXPECT_EQ(moves[i].g, 0) << i;
     EXPECT_DOUBLE_EQ(moves[i].axes.z, m.safe_z_mm) << i;
   }
+  EXPECT_EQ(r.row_record[0], 3u);
+  EXPECT_EQ(r.row_record[4], r.row_record[3] + 4);
+  EXPECT_EQ(moves.size(), r.row_record.back() + 2);
   // The retract after pass 0 and the approach of pass 1 share the safe Z; the approach is straight above
   // the first position of pass 1 (a vertical lift: table-table moves only Z along the tool axis).
-  EXPECT_DOUBLE_EQ(moves[9].axes.x, moves[10].axes.x);
-  EXPECT_DOUBLE_EQ(moves[9].axes.y, moves[10].axes.y);
-  EXPECT_EQ(moves[10].g, 1);
+  EXPECT_DOUBLE_EQ(moves[r.row_record[4] - 1].axes.x, moves[r.row_record[4]].axes.x);
+  EXPECT_DOUBLE_EQ(moves[r.row_record[4] - 1].axes.y, moves[r.row_record[4]].axes.y);
+  EXPECT_EQ(moves[r.row_record[4]].g, 1);
+  // Pass 1 is vertical throughout: nothing to subdivide there.
+  EXPECT_EQ(r.row_record[6] - r.row_record[4], 2u);
 }
 
 TEST(Gcode, CTurnsAtTheSafeZNotBesideThePart) {
   // The vertical lift opening pass 0 leaves C free: it takes the C of the first tilted position (90 on
   // the head-table), so the turn happens in the rotaries-only record at the safe Z.
-  const std::vector<test::GcodeMotion> moves =
-      test::read_gcode_motions(toolpath_to_gcode(test::tiny_toolpath(), Cutter{}, plain_head_table()));
-  EXPECT_DOUBLE_EQ(moves[1].axes.c_deg, 90);  // rotaries only, at the safe Z
-  EXPECT_DOUBLE_EQ(moves[3].axes.c_deg, 90);  // the lift
-  EXPECT_DOUBLE_EQ(moves[4].axes.c_deg, 90);  // the first cut, tilted
-  EXPECT_DOUBLE_EQ(moves[4].axes.tilt_deg, 36.87);
+  const Toolpath path = test::tiny_toolpath();
+  const Machine m = plain_head_table();
+  const test::Replay r = test::replay(m, path, toolpath_to_gcode(path, Cutter{}, m), false);
+  ASSERT_TRUE(r.problem.empty()) << r.problem;
+  const auto& moves = r.records;
+  EXPECT_DOUBLE_EQ(moves[1].axes.c_deg, 90);                // rotaries only, at the safe Z
+  EXPECT_DOUBLE_EQ(moves[r.row_record[0]].axes.c_deg, 90);  // the lift
+  EXPECT_DOUBLE_EQ(moves[r.row_record[1]].axes.c_deg, 90);  // the first cut, tilted
+  EXPECT_DOUBLE_EQ(moves[r.row_record[1]].axes.tilt_deg, 36.87);
 }
 
 TEST(Gcode, PositionOutsideTheLinearLimitsIsRefusedNamingPositionAndAxis) {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "post/gcode_reader.h"
+#include "post/machine_replay.h"
 #include "post/test_machines.h"
 #include "vcrf/post/gcode.h"
 #include "vcrf/post/kinematics.h"
@@ -53,24 +54,27 @@ TEST_P(EveryFamily, ForwardOfInverseIsThePose) {
 
 TEST_P(EveryFamily, WrittenGcodeGivesBackTheToolpath) {
   const Machine m = test::test_machine(GetParam());
+  // Each random pose is a pass of its own (the planned motion between two random axes can leave the
+  // tilt limits, and the head cannot retract along an axis near horizontal: those up to 60 degrees);
+  // the run across C = +-180 degrees is one pass.
   Toolpath path;
-  for (const ToolPose& pose : test_poses()) {
+  const std::vector<ToolPose> poses = test_poses();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const bool run = i + 41 >= poses.size();
+    if (!run && std::acos(poses[i].axis.z()) > 60 * kRad) continue;
     ToolPosition p;
+    p.pass = run ? 100000 : static_cast<int>(i);
     p.index = static_cast<int>(path.positions.size());
-    p.tip = pose.tip;
-    p.axis = pose.axis;
+    p.tip = poses[i].tip;
+    p.axis = poses[i].axis;
     path.positions.push_back(p);
   }
-  const std::vector<test::GcodeMotion> cuts = test::cutting_motions(toolpath_to_gcode(path, Cutter{}, m));
-  ASSERT_EQ(cuts.size(), path.positions.size());
-  for (std::size_t i = 0; i < cuts.size(); ++i) {
-    const ToolPose back = forward_kinematics(m, cuts[i].axes);
-    EXPECT_LT((back.tip - path.positions[i].tip).norm(), 1e-6) << "position " << i;
-    EXPECT_LT(angle_between(back.axis, path.positions[i].axis), 1e-6) << "position " << i;
-    if (i > 0) {  // C takes the turn nearest to the previous one: never more than half a turn between records
-      EXPECT_LE(std::abs(cuts[i].axes.c_deg - cuts[i - 1].axes.c_deg), 180.0 + 1e-6) << "position " << i;
-    }
-  }
+  // Each position is a record (found in order; subdivision adds intermediate poses between them).
+  const test::Replay r = test::replay(m, path, toolpath_to_gcode(path, Cutter{}, m), false, 1e-6, 1e-6);
+  ASSERT_TRUE(r.problem.empty()) << r.problem;
+  ASSERT_EQ(r.row_record.size(), path.positions.size());
+  for (std::size_t j = 1; j < r.records.size(); ++j)  // C takes the turn nearest: never half a turn between records
+    EXPECT_LE(std::abs(r.records[j].axes.c_deg - r.records[j - 1].axes.c_deg), 180.0 + 1e-6) << "record " << j;
 }
 
 TEST_P(EveryFamily, CrossingCPlusMinus180HasNoTurnJump) {

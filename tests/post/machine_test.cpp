@@ -34,6 +34,17 @@ TEST(MachineFile, TestMachinesAreRead) {
   EXPECT_FALSE(m.rapid_feed_mm_per_min);
 }
 
+TEST(MachineFile, PlungeFeedIsOptionalAndPositive) {
+  EXPECT_FALSE(test::test_machine(KinematicFamily::TableTableAC).plunge_feed_mm_per_min);
+  const std::string text = test::machine_json(KinematicFamily::TableTableAC);
+  const Machine m = machine_from_json(
+      replaced(text, "\"cut_mm_per_min\": 800", "\"cut_mm_per_min\": 800, \"plunge_mm_per_min\": 250"), "m.json");
+  EXPECT_EQ(m.plunge_feed_mm_per_min, 250.0);
+  EXPECT_NE(refusal(replaced(text, "\"cut_mm_per_min\": 800", "\"cut_mm_per_min\": 800, \"plunge_mm_per_min\": 0"))
+                .find("plunge_mm_per_min"),
+            std::string::npos);
+}
+
 TEST(MachineFile, ExampleMachinesAreRead) {
   const Machine ac = read_machine(VCRF_SOURCE_DIR "/docs/machines/trunnion-ac.json");
   EXPECT_EQ(ac.family, KinematicFamily::TableTableAC);

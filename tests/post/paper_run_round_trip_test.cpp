@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "post/gcode_reader.h"
+#include "post/machine_replay.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
 #include "vcrf/post/apt.h"
@@ -32,14 +33,16 @@ const Toolpath& paper_run() {
 
 double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
-/// Largest tip (mm) and axis (rad) errors of the G-code's cut records against the toolpath.
+/// Largest tip (mm) and axis (rad) errors of the G-code's records of the toolpath's rows (found in
+/// order among the records, subdivision's intermediate poses between them) against the rows.
 std::pair<double, double> gcode_round_trip(const Machine& machine) {
   const Toolpath& path = paper_run();
-  const std::vector<test::GcodeMotion> cuts = test::cutting_motions(toolpath_to_gcode(path, kTorus, machine));
-  EXPECT_EQ(cuts.size(), path.positions.size());
+  const test::Replay r = test::replay(machine, path, toolpath_to_gcode(path, kTorus, machine), false, 1e-2, 1e-3);
+  EXPECT_TRUE(r.problem.empty()) << r.problem;
+  EXPECT_EQ(r.row_record.size(), path.positions.size());
   double tip = 0, axis = 0;
-  for (std::size_t i = 0; i < std::min(cuts.size(), path.positions.size()); ++i) {
-    const ToolPose back = forward_kinematics(machine, cuts[i].axes);
+  for (std::size_t i = 0; i < r.row_record.size(); ++i) {
+    const ToolPose back = forward_kinematics(machine, r.records[r.row_record[i]].axes);
     tip = std::max(tip, (back.tip - path.positions[i].tip).norm());
     axis = std::max(axis, angle_between(back.axis, path.positions[i].axis));
   }
@@ -68,6 +71,26 @@ TEST_P(ExampleMachine, PaperRunGivesBackEveryPoseToTheFilesRounding) {
   const double angular = 0.5 * std::pow(10.0, -m.angular_decimals) * std::numbers::pi / 180;
   EXPECT_LT(axis, 2 * angular + 1e-12);
   EXPECT_LT(tip, 2 * linear + 2 * angular * 1000);
+}
+
+TEST_P(ExampleMachine, PaperRunHoldsTheMotionWithOneSolutionPerPass) {
+  // On head-table-bc.json the C limit of +-360 used to force the other solution in mid-pass (a G1 block
+  // moving X by 310 mm, B changing sign and C turning 179 degrees): now each pass keeps one continuous
+  // solution and the machine's joint-linear blocks stay within 0.01 mm of the planned motion.
+  const Machine m = machine();
+  const Toolpath& path = paper_run();
+  const GcodeProgram program = post_gcode(path, kTorus, m, {});
+  const test::Replay r = test::replay(m, path, program.text, false, 1e-2, 1e-3);
+  ASSERT_TRUE(r.problem.empty()) << r.problem;
+  EXPECT_EQ(r.solution_changes, 0);
+  EXPECT_LE(r.tip_mm, 0.01 + 1e-6);
+  EXPECT_LE(r.axis_rad, 0.1 * std::numbers::pi / 180 + 1e-8);
+  EXPECT_TRUE(program.report.warnings.empty());
+  EXPECT_GT(program.report.blocks_added, 0);
+  for (std::size_t j = 1; j < r.records.size(); ++j)  // no C step over 90 degrees in a feed block
+    if (r.records[j].g == 1 && r.records[j - 1].g == 1) {
+      EXPECT_LE(std::abs(r.records[j].axes.c_deg - r.records[j - 1].axes.c_deg), 90.0) << j;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(DocsMachines, ExampleMachine, ::testing::Values("trunnion-ac.json", "head-table-bc.json"));

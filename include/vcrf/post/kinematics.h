@@ -48,6 +48,16 @@ struct InverseKinematicsResult {
 [[nodiscard]] InverseKinematicsResult inverse_kinematics(const Machine& machine, const ToolPose& pose,
                                                          const MachineAxes& previous);
 
+/// The rotary solution with the tilt >= 0 for a tool axis (part frame): tilt = atan2(|u_xy|, u_z) and
+/// C in (-180, 180]; the other solution is (-tilt, C + 180). When `singular` (the axis along C) the C
+/// given is meaningless and a caller keeps its previous C.
+struct RotarySolution {
+  double tilt_deg = 0;
+  double c_deg = 0;
+  bool singular = false;
+};
+[[nodiscard]] RotarySolution positive_tilt_solution(const Machine& machine, const Vec3& axis);
+
 /// A message naming the first linear axis outside its limits, or nothing when X, Y and Z are within.
 [[nodiscard]] std::optional<std::string> linear_limit_violation(const Machine& machine, const MachineAxes& axes);
 

@@ -53,6 +53,8 @@ struct Machine {
   double tool_length_mm = 0;
   AxisLimits limits;
   double cut_feed_mm_per_min = 0;
+  /// The feed move into the first cut of a segment (from its approach row or from above): unset, the cut feed.
+  std::optional<double> plunge_feed_mm_per_min;
   /// Retracts and approaches: G1 at this feed if set, G0 (the machine's rapid) otherwise.
   std::optional<double> rapid_feed_mm_per_min;
   std::optional<double> spindle_rpm;  ///< S word and M3 / M5 when set
