@@ -92,10 +92,14 @@ inline Replay replay(const Machine& m, const Toolpath& path, const std::string& 
   const auto& rows = path.positions;
   for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
     if (starts_group(rows[i], rows[i + 1]) || move_to(rows[i], rows[i + 1]) == MoveKind::Rapid) continue;
-    // A split re-approaches row i: the block starts at the last record of row i before row i + 1.
+    // A split leaves row i (G0 up) and re-approaches it: the block starts at row i's record after the
+    // last G0. (Records at row i's pose before that, a C turn in place, are part of the block.)
     std::size_t begin = r.row_record[i];
-    for (std::size_t j = begin; j < r.row_record[i + 1]; ++j)
-      if (matches(j, rows[i])) begin = j;
+    bool left = false;
+    for (std::size_t j = begin + 1; j < r.row_record[i + 1]; ++j) {
+      if (r.records[j].g == 0) left = true;
+      if (left && matches(j, rows[i])) begin = j, left = false;
+    }
     const std::size_t end = r.row_record[i + 1];
     r.records_per_row_block_max = std::max(r.records_per_row_block_max, static_cast<int>(end - begin));
     const bool in_segment = rows[i].kind == PositionKind::Cut && rows[i + 1].kind == PositionKind::Cut;

@@ -191,6 +191,31 @@ TEST_P(EveryFamilyReplay, InverseTimeFeedIsOneOverTheBlockMinutes) {
   EXPECT_GT(checked, 100);
 }
 
+TEST_P(EveryFamilyReplay, NearTheCAxisCTurnsInPlaceNotAcrossTheBlock) {
+  // The row exactly along C keeps the C before it; the next row, 2 degrees away, needs C turned by a
+  // quarter turn. Inside the block the turn is taken at the vertical end: records at the same tip with
+  // C stepping, none of them turning C by more than a few degrees, and the motion held.
+  const Machine m = test::test_machine(GetParam());
+  const Toolpath path = linked_toolpath({through_vertical_cut(0)});
+  const GcodeProgram p = post_gcode(path, Cutter{}, m, {});
+  const test::Replay r = test::replay(m, path, p.text, false);
+  ASSERT_TRUE(r.problem.empty()) << r.problem;
+  const std::size_t vertical = r.row_record[2 + 5], next = r.row_record[2 + 6];
+  int in_place = 0;
+  double largest_step = 0;
+  for (std::size_t j = vertical; j < next; ++j) {
+    const Vec3 tip_a = forward_kinematics(m, r.records[j].axes).tip, tip_b = forward_kinematics(m, r.records[j + 1].axes).tip;
+    const double turn = std::abs(r.records[j + 1].axes.c_deg - r.records[j].axes.c_deg);
+    largest_step = std::max(largest_step, turn);
+    if ((tip_a - tip_b).norm() < 1e-5 && turn > 0.1) ++in_place;
+  }
+  EXPECT_GT(in_place, 3);
+  EXPECT_LT(largest_step, 10);
+  EXPECT_NEAR(std::abs(r.records[next].axes.c_deg - r.records[vertical].axes.c_deg), 90, 1e-6);
+  EXPECT_LE(r.tip_mm, 0.01 + kSlackMm);
+  EXPECT_LE(r.axis_rad, 0.1 * kRad + kSlackRad);
+}
+
 INSTANTIATE_TEST_SUITE_P(Families, EveryFamilyReplay,
                          ::testing::Values(KinematicFamily::TableTableAC, KinematicFamily::TableTableBC,
                                            KinematicFamily::HeadTableBC));
