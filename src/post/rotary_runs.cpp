@@ -18,14 +18,24 @@
 namespace vcrf {
 namespace {
 
-/// A continuous path of (tilt, C) over rows, before any 360 degree shift.
-using JointPath = std::vector<MachineAxes>;
+/// A continuous path of (tilt, C) over rows, before any 360 degree shift; `free_c` marks the rows with
+/// the axis along C, whose C is arbitrary (the path gives them their neighbour's; the limits do not
+/// bind them, and they are put within the C limits if a shift takes them out).
+struct JointPath {
+  std::vector<MachineAxes> rows;
+  std::vector<bool> free_c;
+  [[nodiscard]] std::size_t size() const { return rows.size(); }
+  const MachineAxes& operator[](std::size_t i) const { return rows[i]; }
+};
 
 JointPath continuous_path(const Machine& m, std::span<const Vec3> axes, double previous_c) {
   std::vector<RotarySolution> solutions;
   solutions.reserve(axes.size());
   for (const Vec3& a : axes) solutions.push_back(positive_tilt_solution(m, a));
-  JointPath path(axes.size());
+  JointPath joint_path;
+  joint_path.rows.resize(axes.size());
+  for (const RotarySolution& s : solutions) joint_path.free_c.push_back(s.singular);
+  std::vector<MachineAxes>& path = joint_path.rows;
   std::size_t first_tilted = 0;
   while (first_tilted < axes.size() && solutions[first_tilted].singular) ++first_tilted;
   // Rows with the axis along C before the first tilted one take its C: any C is right for them (and
@@ -51,12 +61,12 @@ JointPath continuous_path(const Machine& m, std::span<const Vec3> axes, double p
       if (cost < best_cost) best_cost = cost, path[i].tilt_deg = t, path[i].c_deg = c;
     }
   }
-  return path;
+  return joint_path;
 }
 
 JointPath mirrored(const JointPath& path) {
   JointPath m = path;
-  for (MachineAxes& a : m) a.tilt_deg = -a.tilt_deg, a.c_deg += 180.0;
+  for (MachineAxes& a : m.rows) a.tilt_deg = -a.tilt_deg, a.c_deg += 180.0;
   return m;
 }
 
@@ -73,6 +83,7 @@ std::pair<std::size_t, Turns> longest_run(const Machine& m, const JointPath& pat
   std::size_t end = begin;
   for (; end < path.size(); ++end) {
     if (!m.limits.tilt.contains(path[end].tilt_deg)) break;
+    if (path.free_c[end]) continue;
     const double lo = std::min(c_min, path[end].c_deg), hi = std::max(c_max, path[end].c_deg);
     const Turns t{std::ceil((m.limits.c.min - lo) / 360.0), std::floor((m.limits.c.max - hi) / 360.0)};
     if (t.empty()) break;
@@ -111,6 +122,7 @@ std::vector<RotaryRun> rotary_runs(const Machine& m, std::span<const Vec3> axes,
       for (std::size_t i = begin; i < end; ++i) {
         MachineAxes r = candidate[i];
         r.c_deg += 360.0 * k;
+        if (candidate.free_c[i]) r.c_deg = std::clamp(r.c_deg, m.limits.c.min, m.limits.c.max);
         best->rotaries.push_back(r);
       }
     }
