@@ -60,6 +60,32 @@ echo "rtcp + inverse time: $(grep -c '^G1 ' "$work/rtcp.nc") G1 records"
 "$VCRF" post --toolpath "$work/paper.csv" --out "$work/post.apt" --quiet
 [ "$(grep -c '^GOTO/' "$work/post.apt")" -eq $((positions + 2 * passes)) ] || fail "post APT: GOTO count"
 
+# A hand-made linked toolpath whose axis turns 500 degrees about C, on a head with C limited to +-200:
+# the segment is split once, the warning names the location on stderr, the program is still written.
+awk 'BEGIN { pi = atan2(0, -1); t = 30 * pi / 180
+  print "pass,index,kind,fx,fy,tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,drop_z,tilt_deg,p1_x,p1_y,p1_z,p2_x,p2_y,p2_z"
+  n = 0
+  for (i = -1; i <= 61; i++) {
+    u = (i < 0 ? 0 : (i > 60 ? 1 : i / 60)); a = 500 * u * pi / 180
+    ax = sin(t) * cos(a); ay = sin(t) * sin(a); az = cos(t); x = -30 + 60 * u; y = 5; z = 20
+    if (i < 0) {
+      printf "0,%d,rapid,%g,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,0,0,,,,,,\n", n++, x, y, x + 30 * ax, y + 30 * ay, z + 30 * az, ax, ay, az
+      printf "0,%d,approach,%g,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,0,0,,,,,,\n", n++, x, y, x + 3 * ax, y + 3 * ay, z + 3 * az, ax, ay, az
+    } else if (i > 60) {
+      printf "0,%d,retract,%g,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,0,0,,,,,,\n", n++, x, y, x + 30 * ax, y + 30 * ay, z + 30 * az, ax, ay, az
+    } else {
+      printf "0,%d,cut,%g,%g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%g,30,,,,,,\n", n++, x, y, x, y, z, ax, ay, az, z
+    }
+  } }' > "$work/sweep.csv"
+sed 's/"C": \[-360, 360\]/"C": [-200, 200]/' "$MACHINES/head-table-bc.json" > "$work/c200.json"
+"$VCRF" post --toolpath "$work/sweep.csv" --machine "$work/c200.json" --out "$work/sweep.nc" > "$work/stdout" 2> "$work/stderr" \
+  || { cat "$work/stderr"; fail "split: exit $?"; }
+grep -q "vcrf post: warning: pass 0 index [0-9]* (.*): no single rotary solution holds the segment" "$work/stderr" \
+  || { cat "$work/stderr"; fail "split: no warning naming the location"; }
+grep -q "1 segment splits, 1 warnings" "$work/stdout" || { cat "$work/stdout"; fail "split: summary"; }
+[ "$(tail -1 "$work/sweep.nc")" = "%" ] || fail "split: program incomplete"
+echo "split: $(head -1 "$work/stderr" | cut -c1-120)"
+
 # Refusals: exit 2, a message naming the problem, no output file.
 expect_refusal() {  # NAME PATTERN OUT ARGS...
   local name=$1 pattern=$2 out=$3
