@@ -39,7 +39,11 @@ class ProgramWriter {
  public:
   ProgramWriter(const Machine& m, const GcodeOptions& o) : m_(m), o_(o), tilt_(tilt_axis_letter(m.family)) {}
 
-  void comment(const std::string& text) { out_ << "(" << text << ")\n"; }
+  /// A comment block; parentheses inside become brackets (controllers end a comment at the first ')').
+  void comment(std::string text) {
+    for (char& c : text) c = c == '(' ? '[' : c == ')' ? ']' : c;
+    out_ << "(" << text << ")\n";
+  }
   void line(const std::string& text) { out_ << text << "\n"; }
 
   /// A feed move to `a` at `feed` mm/min (with G93: F = 1 / the block's minutes at that feed).

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "post/machine_replay.h"
 #include "post/test_machines.h"
@@ -260,6 +261,16 @@ TEST(SegmentSolution, ASweepNoSolutionHoldsIsSplitWithARetractAWarningAndAReappr
   EXPECT_NE(w.find("pass 0 index "), std::string::npos) << w;
   EXPECT_NE(w.find("retract to safe Z, turn, re-approach"), std::string::npos) << w;
   EXPECT_EQ(w.find("NOT made"), std::string::npos) << w;  // the cut resumes where it was left
+  // The split is also a comment in the program, with no parenthesis inside it (that would end it).
+  std::istringstream lines(p.text);
+  int split_comments = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("(split:", 0) == 0) ++split_comments;
+    if (!line.empty() && line.front() == '(') {
+      EXPECT_EQ(line.find_first_of("()", 1), line.size() - 1) << line;
+    }
+  }
+  EXPECT_EQ(split_comments, 1);
   const test::Replay r = test::replay(m, path, p.text, false);
   ASSERT_TRUE(r.problem.empty()) << r.problem;
   EXPECT_EQ(r.solution_changes, 0);
