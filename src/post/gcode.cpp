@@ -144,7 +144,8 @@ void check_options(const GcodeOptions& o) {
     throw InputError("the axis tolerance must be a positive number of degrees");
 }
 
-/// The error for the first row of `rows` (from `first`) that no rotary solution within the limits holds.
+/// The error for row `p`, the first of its group that no rotary solution within the limits holds
+/// (with the inverse kinematics' reasons when the row alone has none).
 [[noreturn]] void refuse_unsolvable(const Machine& m, const ToolPosition& p, const MachineAxes& previous) {
   const InverseKinematicsResult ik = inverse_kinematics(m, {p.tip, p.axis}, previous);
   std::ostringstream at;
