@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# vcrf plan --format apt|gcode and vcrf post on the paper's default case, with both example machines:
+# vcrf plan --format apt|gcode and vcrf post on the paper's case (--positions-only: the paper's scheme,
+# and the default plan with cutting segments and links), with both example machines:
 # the files are complete (last lines), at least one record per position (subdivision adds more), C never
 # turns by more than half a turn between records, the summary names the blocks added and the largest
 # deviation within the tolerance; --rtcp and --inverse-time; bad post options are refused with exit 2 and
@@ -16,7 +17,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 positions=780 passes=10   # the paper's footprint: 760 cut + 20 lift positions in 10 passes
 
 # APT from the planner.
-"$VCRF" plan --format apt --out "$work/paper.apt" --quiet
+"$VCRF" plan --positions-only --format apt --out "$work/paper.apt" --quiet
 [ "$(tail -1 "$work/paper.apt")" = FINI ] || fail "APT: last line is not FINI"
 [ "$(tail -2 "$work/paper.apt" | head -1)" = END ] || fail "APT: END is not before FINI"
 grep -qx "CUTTER/25.400000,6.000000,6.700000,6.000000,0.000000,0.000000,12.000000" "$work/paper.apt" || fail "APT: CUTTER"
@@ -26,7 +27,7 @@ grep -qx "MULTAX/ON" "$work/paper.apt" || fail "APT: MULTAX"
 echo "apt: $(grep -c '^GOTO/' "$work/paper.apt") GOTO records"
 
 # G-code from the planner and from a toolpath file, for both example machines.
-"$VCRF" plan --out "$work/paper.csv" --quiet
+"$VCRF" plan --positions-only --out "$work/paper.csv" --quiet
 check_gcode() {  # FILE TILT_LETTER
   local file=$1 tilt=$2
   [ "$(tail -1 "$file")" = "%" ] || fail "$file: last line is not %"
@@ -40,7 +41,7 @@ check_gcode() {  # FILE TILT_LETTER
 }
 for machine in trunnion-ac:A head-table-bc:B; do
   name=${machine%%:*} tilt=${machine##*:}
-  "$VCRF" plan --format gcode --machine "$MACHINES/$name.json" --out "$work/plan-$name.nc" --quiet
+  "$VCRF" plan --positions-only --format gcode --machine "$MACHINES/$name.json" --out "$work/plan-$name.nc" --quiet
   check_gcode "$work/plan-$name.nc" "$tilt"
   "$VCRF" post --toolpath "$work/paper.csv" --machine "$MACHINES/$name.json" --out "$work/post-$name.nc" > "$work/post.out"
   check_gcode "$work/post-$name.nc" "$tilt"
@@ -59,6 +60,23 @@ awk '/^G93$/ { g93 = 1 } /^G94$/ { g93 = 0 } /^G1 / && g93 && !/ F[0-9.]+$/ { ba
 echo "rtcp + inverse time: $(grep -c '^G1 ' "$work/rtcp.nc") G1 records"
 "$VCRF" post --toolpath "$work/paper.csv" --out "$work/post.apt" --quiet
 [ "$(grep -c '^GOTO/' "$work/post.apt")" -eq $((positions + 2 * passes)) ] || fail "post APT: GOTO count"
+
+# The default plan (cutting segments joined by retract, rapid, approach rows): link rows are G0, the
+# motion is held, and the APT has a RAPID before each link row.
+"$VCRF" plan --out "$work/linked.csv" --quiet
+links=$(grep -c ',\(retract\|rapid\|approach\),' "$work/linked.csv")
+[ "$links" -gt 0 ] || fail "the default plan has no link rows"
+for name in trunnion-ac head-table-bc; do
+  "$VCRF" post --toolpath "$work/linked.csv" --machine "$MACHINES/$name.json" --out "$work/linked-$name.nc" > "$work/post.out" \
+    || fail "linked $name: exit $?"
+  awk '{ for (i = 1; i < NF; i++) if ($i == "tip") { if ($(i + 1) + 0 > 0.01) bad = 1; seen = 1 } } END { exit !seen || bad }' \
+    "$work/post.out" || { cat "$work/post.out"; fail "linked $name: largest tip deviation over 0.01 mm"; }
+  [ "$(tail -1 "$work/linked-$name.nc")" = "%" ] || fail "linked $name: program incomplete"
+  [ "$(grep -c '^G0 ' "$work/linked-$name.nc")" -gt "$links" ] || fail "linked $name: fewer G0 than link rows"
+  echo "linked $name: $(head -1 "$work/post.out" | cut -c1-110)"
+done
+"$VCRF" post --toolpath "$work/linked.csv" --out "$work/linked.apt" --quiet
+[ "$(grep -c '^RAPID$' "$work/linked.apt")" -gt "$links" ] || fail "linked APT: fewer RAPIDs than link rows"
 
 # A hand-made linked toolpath whose axis turns 500 degrees about C, on a head with C limited to +-200:
 # the segment is split once, the warning names the location on stderr, the program is still written.
