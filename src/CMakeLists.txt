@@ -24,6 +24,7 @@ add_library(vcrf_core
   motion/cut_segments.cpp
   motion/links.cpp
   motion/plan_motion.cpp
+  motion/segment_refinement.cpp
   verify/penetration.cpp
   verify/verifier.cpp
   verify/mesh_verifier.cpp

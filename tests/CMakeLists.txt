@@ -18,6 +18,8 @@ add_executable(vcrf_tests
   planner/paper_surfaces_test.cpp
   planner/random_patches_test.cpp
   planner/parallel_plan_test.cpp
+  planner/retilt_and_axial_gap_test.cpp
+  motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
   verifier_test.cpp

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "vcrf/cutter.h"
@@ -75,6 +76,25 @@ class Planner {
   /// As plan(), with how each position was reached (the bench counts samples and evaluations).
   [[nodiscard]] std::vector<PositionReport> plan_reports(const std::vector<FootprintPoint>& footprint,
                                                          const PlanExecution& run = {}) const;
+
+  /// The cut position `pos` (planned by this planner) turned back about its own pseudo-insert axis, the
+  /// line through O1 along a of the frame its drop built (footprint, drop_z + Ri, p1), to the tilt
+  /// `tilt_deg`: 0 (vertical, as dropped) up to pos.tilt_deg, of the same sign. Gouge-free by the method
+  /// (docs/motion.md, "Smooth orientation and the chordal tolerance"): no surface point meets the tool
+  /// turning from the drop before the planned tilt. A reduced tilt gives status Blended and no p2; an
+  /// unchanged one gives `pos` back. Where the planner stands in for an exact surface (a mesh's smooth
+  /// model), the turned pose is touched to that exactly as plan() does. Thread-safe.
+  /// @throw InputError if `pos` is not a tilted-or-vertical cut with a first contact, or `tilt_deg` is
+  /// not between 0 and pos.tilt_deg.
+  [[nodiscard]] ToolPosition retilted(const ToolPosition& pos, double tilt_deg) const;
+
+  /// How far ANY pose (tip, unit axis) can move along its own axis, towards the part, before it touches
+  /// the exact surface (the clearance surface if the planner's surface names one, else its own): > 0
+  /// clear by that much, < 0 inside the part by that much (mm). The closed form of the vertical drop
+  /// in the tool's frame (src/planner/axial_clearance.h), refined on the surface. None when no part of
+  /// the surface lies within reach of the tool moving along its axis. Thread-safe (scratch per call).
+  /// @throw InputError if the tip or axis is not finite or the axis not of unit length.
+  [[nodiscard]] std::optional<double> axial_gap(const ToolPosition& pose) const;
 
  private:
   struct Impl;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/surface_search.h"
 #include "rays/vertical_ray.h"
 
 namespace vcrf {
@@ -15,6 +16,8 @@ constexpr double kAroundSpacings = 1.5;
 /// deviation from its smooth model (hundredths of a mm), so one gathering almost always does.
 constexpr double kShiftMargin = 1.0;
 constexpr int kReachAttempts = 4;
+/// The parameter search runs until its moves gain less than this (mm of touch height), as the drop's.
+constexpr double kTouchSettle = 1e-13;
 
 /// The tool's own frame: centre of the insert-centre plane, and the axis with two unit normals.
 struct ToolFrame {
@@ -35,7 +38,7 @@ struct ToolFrame {
 }  // namespace
 
 std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutter& cutter, const ToolPosition& pos,
-                                           double stop_mm, AxialTouchScratch& scratch) {
+                                           double stop_mm, AxialTouchScratch& scratch, AxialRefinement refinement) {
   const ToolFrame frame(cutter, pos);
   const SampleSet& samples = exact.surface.samples();
   // Every point of the tool is within Ro + Ri of its centre (in 3-D), so a point it touches once moved
@@ -64,7 +67,12 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
     const double around = kAroundSpacings * samples.spacing_mm;
     for (int id : starts) {
       const SurfacePoint sample{samples.points[id], samples.params[id], false};
-      const SurfacePoint at = exact.surface.lowest_near(sample, cost, around, stop_mm);
+      SurfacePoint from = sample;
+      if (refinement == AxialRefinement::InParametersThenOnElements) {
+        const SurfaceSearchResult r = search_in_parameters(exact.surface, sample.param, cost, stop_mm, kTouchSettle);
+        if (frame.touch(cutter, r.at.p) > frame.touch(cutter, sample.p)) from = r.at;
+      }
+      const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm);
       const double h_at = frame.touch(cutter, at.p), h_sample = frame.touch(cutter, sample.p);
       if (std::max(h_at, h_sample) > out.shift) {
         out.shift = std::max(h_at, h_sample);

@@ -22,12 +22,23 @@ struct AxialTouch {
   int evaluations = 0;
 };
 
-/// The exact surface with what the axial touch needs to search it: its samples' index and neighbours.
+/// The exact surface with what the axial touch needs to search it: its samples' index and neighbours,
+/// borrowed (the planner lends its own for the surface it plans on; IndexedSurface owns a pair).
 struct ExactSurface {
   const PartSurface& surface;
+  const ShadowIndex& index;
+  const SampleNeighbours& neighbours;
+};
+
+/// A surface with an index and neighbours of its own (a clearance surface the planner does not plan on).
+struct IndexedSurface {
   ShadowIndex index;
   SampleNeighbours neighbours;
-  explicit ExactSurface(const PartSurface& s) : surface(s), index(s.samples()), neighbours(s.samples()) {}
+  ExactSurface view;
+  explicit IndexedSurface(const PartSurface& s)
+      : index(s.samples()), neighbours(s.samples()), view{s, index, neighbours} {}
+  IndexedSurface(const IndexedSurface&) = delete;
+  IndexedSurface& operator=(const IndexedSurface&) = delete;
 };
 
 /// Scratch for touch_along_axis; by_sample must hold +infinity for every sample of the exact surface.
@@ -36,12 +47,23 @@ struct AxialTouchScratch {
   std::vector<double> cost, by_sample;
 };
 
+/// How each discrete local maximum of the touch height is refined.
+enum class AxialRefinement {
+  /// On the surface's own elements near the sample (lowest_near): exact on a mesh, where every facet
+  /// within reach is examined; on a smooth surface it leaves the sample as it is.
+  OnElements,
+  /// A local search in the surface's parameters first (Newton, as the drop's), then on the elements:
+  /// converged on smooth surfaces too.
+  InParametersThenOnElements,
+};
+
 /// The axial move that makes the pose touch the exact surface: the largest touch height over its
-/// samples within reach, refined on the surface's own elements from every discrete local maximum.
-/// None where no point of it is within reach.
+/// samples within reach, refined from every discrete local maximum. None where no point of it is
+/// within reach.
 [[nodiscard]] std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutter& cutter,
                                                          const ToolPosition& pos, double stop_mm,
-                                                         AxialTouchScratch& scratch);
+                                                         AxialTouchScratch& scratch,
+                                                         AxialRefinement refinement = AxialRefinement::OnElements);
 
 /// The point of `exact` near `near` that comes closest to the pose along its axis (a contact's
 /// counterpart on the exact surface).

@@ -93,16 +93,19 @@ struct Planner::Impl {
         polar_zone_mm(kPolarZoneSpacings * s.samples().spacing_mm) {}
 
   // Where the surface stands in for an exact one (a smooth fit to a mesh), each pose finally touches that.
-  std::unique_ptr<ExactSurface> exact =
-      surface.clearance_surface() ? std::make_unique<ExactSurface>(*surface.clearance_surface()) : nullptr;
+  std::unique_ptr<IndexedSurface> exact =
+      surface.clearance_surface() ? std::make_unique<IndexedSurface>(*surface.clearance_surface()) : nullptr;
+  // The surface axial gaps are measured on: the exact one, else the planning surface with its own index.
+  ExactSurface gap_surface() const { return exact ? exact->view : ExactSurface{surface, index, neighbours}; }
 
   PositionReport plan(const Vec2& xy, PositionKind kind, Workspace& work) const {
     PositionReport report = plan_on_surface(xy, kind, work);
-    if (exact) touch_exact_surface(report, work);
+    if (exact) report.evaluations += touch_exact_surface(report.position, work.touch);
     return report;
   }
   PositionReport plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work) const;
-  void touch_exact_surface(PositionReport& report, Workspace& work) const;
+  /// Moves a cut pose along its axis to touch the exact surface; returns the evaluations spent.
+  int touch_exact_surface(ToolPosition& pos, AxialTouchScratch& scratch) const;
   SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, bool smooth_at_p,
                             Workspace& work) const;
   /// Starts for local searches: the discrete local minima of work.cost over work.ids, best first.
@@ -239,22 +242,63 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   return out;
 }
 
-void Planner::Impl::touch_exact_surface(PositionReport& report, Workspace& work) const {
-  ToolPosition& pos = report.position;
-  if (pos.kind != PositionKind::Cut || !pos.p1) return;
-  if (work.touch.by_sample.empty()) work.touch.by_sample.assign(exact->surface.samples().size(), kInf);
-  const std::optional<AxialTouch> touch = touch_along_axis(*exact, cutter, pos, step_stop_mm, work.touch);
-  if (!touch) return;
-  report.evaluations += touch->evaluations;
+int Planner::Impl::touch_exact_surface(ToolPosition& pos, AxialTouchScratch& scratch) const {
+  if (pos.kind != PositionKind::Cut || !pos.p1) return 0;
+  if (scratch.by_sample.empty()) scratch.by_sample.assign(exact->view.surface.samples().size(), kInf);
+  const std::optional<AxialTouch> touch = touch_along_axis(exact->view, cutter, pos, step_stop_mm, scratch);
+  if (!touch) return 0;
   pos.tip += touch->shift * pos.axis;
   if (pos.tilt_deg == 0) pos.drop_z += touch->shift;
   // The contacts become their counterparts on the exact surface: the points near them that come closest
   // to the moved tool (one of them, or some point between, is where it touches).
   const auto counterpart = [&](const Vec3& c) {
-    return closest_along_axis(exact->surface, cutter, pos, SurfacePoint{c, c.head<2>(), false}, step_stop_mm).p;
+    return closest_along_axis(exact->view.surface, cutter, pos, SurfacePoint{c, c.head<2>(), false}, step_stop_mm).p;
   };
   pos.p1 = counterpart(*pos.p1);
   if (pos.p2) pos.p2 = counterpart(*pos.p2);
+  return touch->evaluations;
+}
+
+ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
+  const Impl& im = *impl_;
+  std::ostringstream msg;
+  msg << "retilt of the position at footprint (" << pos.footprint.x() << ", " << pos.footprint.y() << "): ";
+  if (pos.kind != PositionKind::Cut || !pos.p1) throw InputError(msg.str() + "not a cut position with a first contact");
+  if (!std::isfinite(tilt_deg) || tilt_deg * pos.tilt_deg < 0 || std::abs(tilt_deg) > std::abs(pos.tilt_deg)) {
+    msg << "tilt " << tilt_deg << " deg is not between 0 and the planned " << pos.tilt_deg << " deg";
+    throw InputError(msg.str());
+  }
+  if (tilt_deg == pos.tilt_deg) return pos;
+  const std::optional<PivotFrame> frame = pivot_frame(im.cutter, pos.footprint, pos.drop_z + im.cutter.ri, *pos.p1);
+  if (!frame) throw InputError(msg.str() + "its first contact has no pseudo-insert to turn about");
+  ToolPosition out = pos;
+  apply_tilt(im.cutter, *frame, tilt_deg * kDeg, out);
+  out.tilt_deg = tilt_deg;
+  out.status = ContactStatus::Blended;
+  out.p2.reset();
+  if (im.exact) {
+    AxialTouchScratch scratch;
+    (void)im.touch_exact_surface(out, scratch);
+  }
+  return out;
+}
+
+std::optional<double> Planner::axial_gap(const ToolPosition& pose) const {
+  const bool finite = pose.tip.allFinite() && pose.axis.allFinite();
+  constexpr double kUnitAxis = 1e-9;  // |axis| may differ from 1 by round-off only
+  if (!finite || std::abs(pose.axis.norm() - 1) > kUnitAxis) {
+    std::ostringstream msg;
+    msg << "axial gap of the pose at tip (" << pose.tip.x() << ", " << pose.tip.y() << ", " << pose.tip.z()
+        << "): the tip and a unit axis must be finite";
+    throw InputError(msg.str());
+  }
+  const ExactSurface exact = impl_->gap_surface();
+  AxialTouchScratch scratch;
+  scratch.by_sample.assign(exact.surface.samples().size(), kInf);
+  const std::optional<AxialTouch> touch = touch_along_axis(exact, impl_->cutter, pose, impl_->step_stop_mm, scratch,
+                                                           AxialRefinement::InParametersThenOnElements);
+  if (!touch) return std::nullopt;
+  return -touch->shift;
 }
 
 PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work) const {
