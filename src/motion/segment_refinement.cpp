@@ -26,6 +26,11 @@ constexpr int kMaxBlendSweeps = 200;
 constexpr double kChordSamples[] = {0.25, 0.5, 0.75};
 /// A tilt this close (radians) to the planned one is the planned one.
 constexpr double kSameTilt = 1e-12;
+/// Where the motion leaves the tolerance at the minimum step, the axis still turns there: a turn by
+/// theta about O1 (not about the tip, which moves linearly) leaves a chord of about
+/// |O1 - tip| (1 - cos(theta / 2)), 2 um for 2.5 deg. So the limit of that step is halved, down to
+/// this fraction of the option's limit (0.16 deg: a chord of about 9e-6 mm), before giving up.
+constexpr double kFloorStepLimitFraction = 1.0 / 16;
 
 double turn_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
@@ -43,6 +48,7 @@ struct Node {
   ToolPosition planned;       // as planned: the blend never tilts further than this
   ToolPosition pose;          // as cut: planned, or planned turned back to `cap`
   double cap = 0;             // tilt magnitude the blend allows (radians), at most |planned tilt|
+  double step_limit = 0;      // the axis-step limit of the step to the next node (radians)
   double applied_cap = -1;    // the cap `pose` was built for (-1: none yet)
   bool split_after = false;   // the segment ends here: no cut to the next node
   bool axis_settled = false;  // the axis rule's halving of the step to the next node is done
@@ -77,7 +83,7 @@ class Refiner {
   void halve_for_axis(const Node& a, const Node& b, double parent_turn, std::vector<Node>& out);
   void subdivide_for_axis();
   void blend();
-  bool lower_to_limit(Node& k, const Vec3& other) const;
+  bool lower_to_limit(Node& k, const Vec3& other, double limit) const;
   void apply_blend();
   bool check_chords_and_subdivide();
 };
@@ -94,6 +100,7 @@ std::optional<Node> Refiner::midpoint(const Node& a, const Node& b) {
   // A position inserted in a blended stretch starts as blended as its neighbours; the blend then
   // settles it with the rest.
   if (a.blended() || b.blended()) m.cap = std::min(m.cap, std::max(a.cap, b.cap));
+  m.step_limit = a.step_limit;  // both halves keep the step's limit
   return m;
 }
 
@@ -132,8 +139,8 @@ void Refiner::subdivide_for_axis() {
 
 // Lowers k's cap so that its blended axis turns by at most the limit (less the margin) from `other`;
 // where no cap of k achieves it, to the cap that comes closest. Returns whether the cap decreased.
-bool Refiner::lower_to_limit(Node& k, const Vec3& other) const {
-  const double target = limit_ * (1 - kBlendMargin);
+bool Refiner::lower_to_limit(Node& k, const Vec3& other, double limit) const {
+  const double target = limit * (1 - kBlendMargin);
   const auto f = [&](double c) { return turn_between(axis_at(k.planned, c), other); };
   // The turn from a fixed axis to the points of a great-circle arc shorter than pi is unimodal in c.
   double lo = 0, hi = k.cap;
@@ -166,15 +173,15 @@ bool Refiner::lower_to_limit(Node& k, const Vec3& other) const {
 // backwards. Tilts only decrease and tilt 0 everywhere is vertical, so this ends; a sweep budget and a
 // fallback that zeroes the larger side of a violating pair bound it.
 void Refiner::blend() {
-  const double threshold = limit_ * (1 - 0.5 * kBlendMargin);
   const auto violating = [&](size_t i) {
+    const double threshold = nodes_[i].step_limit * (1 - 0.5 * kBlendMargin);
     return !nodes_[i].split_after && turn_between(nodes_[i].blend_axis(), nodes_[i + 1].blend_axis()) > threshold;
   };
   const auto fix = [&](size_t i) {
     Node &a = nodes_[i], &b = nodes_[i + 1];
     Node& k = a.cap >= b.cap ? a : b;
     const Vec3 other = (&k == &a ? b : a).blend_axis();
-    return lower_to_limit(k, other);
+    return lower_to_limit(k, other, a.step_limit);
   };
   const size_t n = nodes_.size();
   for (int sweep = 0; sweep < kMaxBlendSweeps; ++sweep) {
@@ -223,13 +230,14 @@ ToolPosition motion_pose(const ToolPosition& a, const ToolPosition& b, double s)
   return p;
 }
 
-// Checks the motion of every unchecked step; inserts midpoints where it leaves the tolerance, splits
-// where a gouge remains at the minimum step. Returns whether anything was inserted.
+// Checks the motion of every unchecked step; inserts midpoints where it leaves the tolerance; at the
+// minimum step tightens the step's axis limit while the axis turns there, then splits where a gouge
+// remains. Returns whether anything changed (a midpoint or a limit), so that another round is needed.
 bool Refiner::check_chords_and_subdivide() {
   const double gouge_allowed = opt_.gouge_fraction * opt_.chord_tolerance_mm;
   std::vector<Node> out;
   out.reserve(nodes_.size());
-  bool inserted = false;
+  bool changed = false;
   for (size_t i = 0; i < nodes_.size(); ++i) {
     out.push_back(nodes_[i]);
     Node& a = out.back();
@@ -249,6 +257,15 @@ bool Refiner::check_chords_and_subdivide() {
     a.chord_excess = widest;
     if (!gouge && !excess) continue;
     if (0.5 * (b.planned.footprint - a.planned.footprint).norm() < opt_.min_forward_step_mm) {
+      const double turn = turn_between(a.pose.axis, b.pose.axis);
+      if (turn > kFloorStepLimitFraction * limit_) {
+        // The turn leaves the chord: a tighter limit for this step, then the blend and the check again.
+        if (a.step_limit == limit_) ++report_.steps_tightened;
+        a.step_limit = std::min(a.step_limit, 0.5 * turn);
+        a.chord_checked = false;
+        changed = true;
+        continue;
+      }
       if (gouge) {
         ++report_.splits_for_gouge;
         split_after(a);
@@ -267,10 +284,10 @@ bool Refiner::check_chords_and_subdivide() {
     a.chord_checked = false;
     m->axis_settled = true;
     out.push_back(*m);
-    inserted = true;
+    changed = true;
   }
   nodes_ = std::move(out);
-  return inserted;
+  return changed;
 }
 
 RefinedSegment Refiner::run(const std::vector<ToolPosition>& segment) {
@@ -290,21 +307,21 @@ RefinedSegment Refiner::run(const std::vector<ToolPosition>& segment) {
     Node n;
     n.planned = p;
     n.cap = n.planned_tilt();
+    n.step_limit = limit_;
     nodes_.push_back(n);
   }
   // Each round: halve where the planned axes turn too fast, blend what remains, then check the motion
-  // and halve where it leaves the tolerance. Rounds end since every insertion keeps steps above the
-  // minimum step; the guard only bounds a bug.
-  const int max_rounds = 64;
+  // and halve where it leaves the tolerance (or tighten the step's limit at the minimum step). Rounds
+  // end: every insertion keeps steps above the minimum step and every tightening halves a limit above a
+  // floor; the guard only bounds a bug (steps it leaves unchecked are counted).
+  const int max_rounds = 256;
   for (int round = 0; round < max_rounds; ++round) {
     subdivide_for_axis();
     blend();
     apply_blend();
-    if (!check_chords_and_subdivide()) {
-      // Nothing was inserted, but splits may have freed the blend of a constraint; the poses stay as
-      // they are (a looser blend is not needed for safety).
-      break;
-    }
+    // Nothing changed: every step is checked with its final poses. (Splits may have freed the blend of
+    // a constraint; the poses stay as they are, a looser blend is not needed for safety.)
+    if (!check_chords_and_subdivide()) break;
   }
   RefinedSegment result;
   result.segments.emplace_back();
@@ -320,6 +337,7 @@ RefinedSegment Refiner::run(const std::vector<ToolPosition>& segment) {
       result.segments.emplace_back();
       continue;
     }
+    if (!n.chord_checked) ++report_.steps_unchecked;
     report_.largest_chord_gouge_after_mm = std::max(report_.largest_chord_gouge_after_mm, n.chord_gouge);
     report_.largest_chord_excess_after_mm = std::max(report_.largest_chord_excess_after_mm, n.chord_excess);
     const ToolPosition& next = nodes_[i + 1].pose;
@@ -343,6 +361,8 @@ SegmentRefinementReport& SegmentRefinementReport::operator+=(const SegmentRefine
   splits += o.splits;
   splits_not_accepted += o.splits_not_accepted;
   splits_for_gouge += o.splits_for_gouge;
+  steps_tightened += o.steps_tightened;
+  steps_unchecked += o.steps_unchecked;
   steps_material_left += o.steps_material_left;
   largest_axis_step_before_deg = std::max(largest_axis_step_before_deg, o.largest_axis_step_before_deg);
   largest_axis_step_after_deg = std::max(largest_axis_step_after_deg, o.largest_axis_step_after_deg);

@@ -37,6 +37,9 @@ struct SegmentRefinementReport {
   int splits_not_accepted = 0;  ///< of those: a midpoint the acceptance rule refused (or off the surface)
   int splits_for_gouge = 0;     ///< of those: a chord gouge left at the minimum step
   int steps_material_left = 0;  ///< steps at the minimum step that still leave more than the tolerance
+  /// Steps at the minimum step whose axis limit was tightened because the turn itself left the chord.
+  int steps_tightened = 0;
+  int steps_unchecked = 0;      ///< steps whose motion was not checked (a round guard tripped; 0 normally)
   double largest_axis_step_before_deg = 0;  ///< between consecutive input positions
   double largest_axis_step_after_deg = 0;   ///< between consecutive output positions of one segment
   double largest_chord_gouge_after_mm = 0;  ///< deepest checked motion pose inside the part (0: none)

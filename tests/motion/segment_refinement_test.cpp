@@ -41,13 +41,13 @@ int steps_over(const std::vector<ToolPosition>& s, double deg) {
   return n;
 }
 
-/// The poses of the planned motion (tip linear, axis nlerp) between neighbours, at s = 1/8, ..., 7/8:
-/// not the refinement's own samples.
+/// The poses of the planned motion (tip linear, axis nlerp) between neighbours, at s = 1/8, 3/8, 5/8,
+/// 7/8: not the refinement's own samples (1/4, 1/2, 3/4).
 Toolpath motion_poses(const std::vector<std::vector<ToolPosition>>& segments) {
   Toolpath path;
   for (const auto& seg : segments) {
     for (size_t k = 1; k < seg.size(); ++k) {
-      for (int j = 1; j < 8; ++j) {
+      for (int j = 1; j < 8; j += 2) {
         const double s = j / 8.0;
         ToolPosition p;
         p.tip = (1 - s) * seg[k - 1].tip + s * seg[k].tip;
@@ -113,7 +113,7 @@ TEST(SegmentRefinement, ConvexSurfaceMotionHoldsTheChordalTolerance) {
   const BezierPatch patch = paper_surface("convex");
   const PatchSurface surface(patch, 1.0);
   const Planner planner(surface, kTorus);
-  const std::vector<ToolPosition> pass = pass_at(planner, 72);
+  const std::vector<ToolPosition> pass = pass_at(planner, 72, 30, 120);
   const VerifyReport before = verify_toolpath(motion_poses({pass}), patch, kTorus, micrometre());
   EXPECT_GT(before.gouging, 0) << "the straight motion between 2 mm positions gouges the convex surface";
   EXPECT_GT(before.worst_gouge_mm, 1e-3);
