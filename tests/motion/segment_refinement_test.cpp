@@ -193,6 +193,20 @@ TEST(SegmentRefinement, SameResultOnAnyThread) {
   EXPECT_TRUE(same(rb, tb));
 }
 
+TEST(SegmentRefinement, ASinglePositionIsItsOwnSegmentAndANonCutIsRefused) {
+  const PatchSurface surface(paper_surface("convex"), 1.0);
+  const Planner planner(surface, kTorus);
+  const std::vector<ToolPosition> one = pass_at(planner, 72, 70, 70);
+  const RefinedSegment r = refine_segment(planner, one, {}, kAcceptAll);
+  ASSERT_EQ(r.segments.size(), 1u);
+  ASSERT_EQ(r.segments[0].size(), 1u);
+  EXPECT_EQ(r.segments[0][0].tip, one[0].tip);
+  std::vector<ToolPosition> with_lift = pass_at(planner, 72, 70, 74);
+  with_lift[1].kind = PositionKind::Lift;
+  EXPECT_THROW((void)refine_segment(planner, with_lift, {}, kAcceptAll), InputError);
+  EXPECT_TRUE(refine_segment(planner, {}, {}, kAcceptAll).segments.empty());
+}
+
 TEST(SegmentRefinement, RefusesBadOptions) {
   SegmentRefinementOptions o;
   o.max_axis_step_deg = 0;

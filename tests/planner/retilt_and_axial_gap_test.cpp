@@ -7,7 +7,10 @@
 #include <numbers>
 
 #include "vcrf/error.h"
+#include "support/grid_mesh.h"
 #include "vcrf/patch_surface.h"
+#include "vcrf/smoothed_mesh_surface.h"
+#include "vcrf/tessellate.h"
 #include "vcrf/planner.h"
 #include "vcrf/verifier.h"
 
@@ -127,6 +130,40 @@ TEST_P(Retilt, AnyTiltBetweenZeroAndThePlannedOneIsGougeFreeAndTouchesAtP) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperSurfaces, Retilt, ::testing::Values("convex", "concave", "saddle"));
+
+TEST(AxialGap, OnAMeshModelIsMeasuredToTheMeshItself) {
+  // A flat grid mesh at z = 2: its smooth model is the same plane, the gap is the tip's height over it.
+  const TriangleMesh mesh = test::grid_mesh([](double, double) { return 2.0; }, -40, 40, -40, 40, 40);
+  const SmoothedMeshSurface model(mesh, 1.0);
+  const Planner planner(model, kTorus);
+  const std::optional<double> gap = planner.axial_gap(pose(Vec3(0.3, 0.7, 2.5), Vec3(0, 0, 1)));
+  ASSERT_TRUE(gap);
+  EXPECT_NEAR(*gap, 0.5, 1e-9);
+}
+
+TEST(Retilt, OnAMeshModelTheTurnedPoseTouchesTheMeshWithoutGouging) {
+  const TriangleMesh mesh = tessellate(paper_surface("concave"), 60, 60);
+  const SmoothedMeshSurface model(mesh, 1.0);
+  const Planner planner(model, kTorus);
+  Toolpath path;
+  for (const Vec2& xy : {Vec2(36, 40), Vec2(72, 76), Vec2(110, 60), Vec2(60, 120)}) {
+    const ToolPosition p = planner.plan_position(xy).position;
+    ASSERT_NE(p.tilt_deg, 0) << "at " << xy.transpose();
+    for (double f : {0.0, 0.5, 0.9}) {
+      const ToolPosition r = planner.retilted(p, f * p.tilt_deg);
+      EXPECT_EQ(r.status, ContactStatus::Blended);
+      const std::optional<double> gap = planner.axial_gap(r);
+      ASSERT_TRUE(gap);
+      EXPECT_NEAR(*gap, 0, 1e-6) << "touched to the mesh, at " << xy.transpose() << " f " << f;
+      path.positions.push_back(r);
+    }
+  }
+  VerifyOptions vo;
+  vo.tolerance_mm = 1e-3;
+  const VerifyReport report = verify_toolpath(path, mesh, kTorus, vo);
+  EXPECT_TRUE(report.passed) << format_verify_report(report, vo);
+  EXPECT_LT(report.worst_gouge_mm, 1e-5);
+}
 
 TEST(Retilt, RefusesATiltBeyondThePlannedOneOrOfTheOtherSign) {
   const PatchSurface surface(paper_surface("concave"), 1.0);
