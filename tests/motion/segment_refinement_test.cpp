@@ -96,6 +96,15 @@ TEST(SegmentRefinement, ConcaveSurfaceKeepsEveryAxisStepWithinTheLimitByBlending
     }
   }
   EXPECT_EQ(blended, rep.blended);
+  // Blending only turns back towards 0 about the pseudo-insert axis: the same sense, no more than
+  // planned, and P kept.
+  for (const ToolPosition& p : out) {
+    const ToolPosition planned = planner.plan_position(p.footprint).position;
+    EXPECT_GE(p.tilt_deg * planned.tilt_deg, 0);
+    EXPECT_LE(std::abs(p.tilt_deg), std::abs(planned.tilt_deg) + 1e-12);
+    ASSERT_TRUE(p.p1);
+    EXPECT_EQ(*p.p1, *planned.p1);
+  }
   for (const ToolPosition& p : worst) given_up += p.status == ContactStatus::TwoContacts;
   EXPECT_LE(rep.second_contacts_given_up, rep.blended);
   EXPECT_LE(rep.second_contacts_given_up, given_up) << "only positions planned with two contacts give one up";
@@ -107,6 +116,9 @@ TEST(SegmentRefinement, ConcaveSurfaceKeepsEveryAxisStepWithinTheLimitByBlending
   const VerifyReport between = verify_toolpath(motion_poses(r.segments), patch, kTorus, micrometre());
   EXPECT_EQ(between.gouging, 0) << format_verify_report(between, micrometre());
   EXPECT_LE(rep.largest_chord_gouge_after_mm, 0.5e-3);
+  EXPECT_EQ(rep.steps_material_left, 0) << "the floor's tightened limits leave the chord within the tolerance";
+  EXPECT_LE(rep.largest_chord_excess_after_mm, 1e-3);
+  EXPECT_EQ(rep.steps_unchecked, 0);
 }
 
 TEST(SegmentRefinement, ConvexSurfaceMotionHoldsTheChordalTolerance) {
