@@ -25,6 +25,7 @@ add_library(vcrf_core
   motion/links.cpp
   motion/plan_motion.cpp
   verify/motion.cpp
+  motion/segment_refinement.cpp
   verify/penetration.cpp
   verify/verifier.cpp
   verify/mesh_verifier.cpp
