@@ -46,6 +46,14 @@ void print_motion(const MotionReport& m) {
               m.segments, m.links, m.clearance_z_mm);
   std::printf("  not cut        %d off the part, %d with a contact on its edge, %d alone between them\n", m.off_part,
               m.edge_contacts, m.short_segments);
+  std::printf("  refined        %d positions added for the axis step, %d for the chordal tolerance; %d splits\n",
+              m.added_for_axis, m.added_for_chord, m.splits);
+  std::printf("  axis step      largest %.3f deg (%.3f deg before refinement)\n", m.largest_axis_step_deg,
+              m.largest_axis_step_before_deg);
+  std::printf("  blended        %d positions (%d gave up their second contact)\n", m.blended, m.second_contacts_given_up);
+  if (m.steps_material_left > 0)
+    std::printf("  warning        %d steps at the minimum step still leave more than the chordal tolerance\n",
+                m.steps_material_left);
 }
 
 void print_summary(const Toolpath& path, const std::string& surface, const Cutter& cutter, double seconds,
@@ -76,9 +84,6 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
   std::printf("  single contact %d   (one contact, untilted: nothing within the maximum tilt)\n",
               counts[ContactStatus::SingleContact]);
   std::printf("  flat contact   %d   (bull-nose resting on its flat bottom)\n", counts[ContactStatus::FlatContact]);
-  if (counts[ContactStatus::Blended])
-    std::printf("  blended        %d   (tilt turned back towards 0 for a smooth axis; one contact)\n",
-                counts[ContactStatus::Blended]);
   if (!motion) std::printf("  off the part   %d\n", counts[ContactStatus::NoSurface]);
   if (drop.lo <= drop.hi) {
     std::printf("  drop_z         %.6f .. %.6f mm\n", drop.lo, drop.hi);

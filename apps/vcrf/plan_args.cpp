@@ -60,7 +60,13 @@ void add_motion_options(po::options_description& desc, PlanArgs& a) {
       ("clearance", po::value(&m.clearance_mm)->default_value(m.clearance_mm, "5"),
        "links: the whole tool this far above the part's top between segments, mm")
       ("approach-distance", po::value(&m.approach_mm)->default_value(m.approach_mm, "2"),
-       "links: the feed move into a segment starts this far above its first cut, mm");
+       "links: the feed move into a segment starts this far above its first cut, mm")
+      ("max-axis-step", po::value(&m.max_axis_step_deg)->default_value(m.max_axis_step_deg, "2.5"),
+       "the axis turns at most this much between consecutive cuts, degrees (positions added, else the tilt blended)")
+      ("chord-tolerance", po::value(&m.chord_tolerance_mm)->default_value(m.chord_tolerance_mm, "0.001"),
+       "positions added until the motion between neighbours stays this close to the part, mm")
+      ("min-forward-step", po::value(&m.min_forward_step_mm)->default_value(m.min_forward_step_mm, "0.05"),
+       "no step along a pass is halved below this, mm");
 }
 
 MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& a) {

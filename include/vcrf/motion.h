@@ -31,6 +31,14 @@ struct MotionOptions {
   double clearance_mm = 5;
   /// Links: the feed move into a segment starts this far above its first cut.
   double approach_mm = 2;
+  /// Along each segment: positions are added (footprint midpoints) until the axis turns at most this
+  /// much between neighbours, and where a jump remains the tilt is blended down (docs/motion.md).
+  double max_axis_step_deg = 2.5;
+  /// Along each segment: positions are added until the straight motion between neighbours stays this
+  /// close to the part (the chordal tolerance: verify's default tolerance).
+  double chord_tolerance_mm = 1e-3;
+  /// No step along a segment is halved below this.
+  double min_forward_step_mm = 0.05;
 
   /// @throw InputError naming the first bad option.
   void validate() const;
@@ -46,13 +54,23 @@ struct MotionReport {
   int off_part = 0;             ///< stations whose tool touched nothing
   int edge_contacts = 0;        ///< stations whose contact lay on the part's edge (the tool would roll over it)
   int short_segments = 0;       ///< runs of fewer than two positions on the part, not cut
+  int added_for_axis = 0;       ///< positions added where the axis turned faster than the limit
+  int added_for_chord = 0;      ///< positions added for the chordal tolerance
+  int blended = 0;              ///< cut positions whose tilt was turned back for a smooth axis
+  int second_contacts_given_up = 0;  ///< of those, positions planned with two contacts
+  int splits = 0;               ///< segments cut in two where the motion could not be kept on the part
+  int steps_material_left = 0;  ///< steps at the minimum step that still leave more than the tolerance
+  double largest_axis_step_before_deg = 0;  ///< between planned stations, before refinement
+  double largest_axis_step_deg = 0;         ///< between consecutive cuts of the toolpath written
+  double largest_chord_gouge_mm = 0;        ///< deepest checked motion pose inside the part (planner's check)
   double clearance_z_mm = 0;    ///< the lowest tool point while linking
 };
 
 /// Lays the passes over the part (its outline, within options.boundary), plans every station with
 /// `planner` (on run.threads, identical output for any count), keeps the positions where the tool is
-/// on the part (docs/motion.md, "On the part"), splits each pass into cutting segments there, and
-/// joins the segments with links (retract, rapid, approach).
+/// on the part (docs/motion.md, "On the part"), splits each pass into cutting segments there, refines
+/// each segment (axis step, blending, chordal tolerance; segments in parallel, each deterministic),
+/// and joins the segments with links (retract, rapid, approach).
 /// @throw InputError for bad options, or when no pass crosses the part or no segment remains.
 [[nodiscard]] Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutter& cutter,
                                    const MotionOptions& options, const PlanExecution& run = {},

@@ -1,12 +1,15 @@
 // The motion pipeline (docs/motion.md): passes over the region -> stations planned -> cutting
 // segments where the tool is on the part -> links.
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "motion/cut_segments.h"
 #include "motion/links.h"
 #include "motion/part_region.h"
 #include "motion/raster_layout.h"
+#include "motion/segment_refinement.h"
+#include "planner/parallel_chunks.h"
 #include "vcrf/error.h"
 #include "vcrf/motion.h"
 
@@ -21,6 +24,10 @@ void MotionOptions::validate() const {
   else if (!finite(overhang_mm)) msg << "the overhang must be a finite number of mm";
   else if (!(clearance_mm > 0) || !finite(clearance_mm)) msg << "the link clearance must be a positive number of mm";
   else if (!(approach_mm >= 0) || !finite(approach_mm)) msg << "the approach distance must be a non-negative number of mm";
+  else if (!(max_axis_step_deg > 0) || !finite(max_axis_step_deg)) msg << "the largest axis step must be a positive number of degrees";
+  else if (!(chord_tolerance_mm > 0) || !finite(chord_tolerance_mm)) msg << "the chordal tolerance must be a positive number of mm";
+  else if (!(min_forward_step_mm > 0) || !(min_forward_step_mm <= forward_step_mm))
+    msg << "the minimum forward step must be a positive number of mm, at most the forward step";
   if (!msg.str().empty()) throw InputError(msg.str());
 }
 
@@ -39,11 +46,43 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
   for (PositionReport& r : planner.plan_reports(footprint, run)) planned.push_back(r.position);
 
   SegmentCounts counts;
-  const std::vector<std::vector<ToolPosition>> segments = cutting_segments(layout, planned, region, counts);
+  const std::vector<std::vector<ToolPosition>> stretches = cutting_segments(layout, planned, region, counts);
+
+  // Each segment refined on its own, into its own slot: the same toolpath for any thread count.
+  SegmentRefinementOptions refine;
+  refine.max_axis_step_deg = options.max_axis_step_deg;
+  refine.chord_tolerance_mm = options.chord_tolerance_mm;
+  refine.min_forward_step_mm = options.min_forward_step_mm;
+  const PositionAcceptance on_part = [&](const ToolPosition& p) {
+    return judge_station(p, region) == StationVerdict::OnPart;
+  };
+  std::vector<RefinedSegment> refined(stretches.size());
+  for_each_chunk(stretches.size(), resolve_thread_count(run.threads), {}, [] { return std::make_unique<int>(0); },
+                 [&](int&, std::size_t begin, std::size_t end) {
+                   for (std::size_t k = begin; k < end; ++k)
+                     refined[k] = refine_segment(planner, stretches[k], refine, on_part);
+                 });
+  std::vector<std::vector<ToolPosition>> segments;
+  SegmentRefinementReport refinement;
+  for (RefinedSegment& r : refined) {
+    refinement += r.report;
+    for (auto& s : r.segments)
+      if (s.size() >= 2) segments.push_back(std::move(s));
+      else if (!s.empty()) ++counts.short_segments;
+  }
   if (segments.empty())
     throw InputError("no cutting segment remains: every station is off the part, on its edge, or alone");
 
   MotionReport out;
+  out.added_for_axis = refinement.added_for_axis;
+  out.added_for_chord = refinement.added_for_chord;
+  out.blended = refinement.blended;
+  out.second_contacts_given_up = refinement.second_contacts_given_up;
+  out.splits = refinement.splits;
+  out.steps_material_left = refinement.steps_material_left;
+  out.largest_axis_step_before_deg = refinement.largest_axis_step_before_deg;
+  out.largest_axis_step_deg = refinement.largest_axis_step_after_deg;
+  out.largest_chord_gouge_mm = refinement.largest_chord_gouge_after_mm;
   Toolpath path;
   path.positions = link_segments(segments, cutter, part.bounds().max.z(), options, out.clearance_z_mm);
   out.passes = layout.passes;

@@ -23,7 +23,7 @@ for surface in convex concave saddle; do
     head -1 "$out" | grep -qx "pass,index,kind,fx,fy,tip_x,tip_y,tip_z,axis_x,axis_y,axis_z,drop_z,tilt_deg,p1_x,p1_y,p1_z,p2_x,p2_y,p2_z" \
       || fail "$surface/$cutter: CSV header"
     ! grep -q ",lift," "$out" || fail "$surface/$cutter: lift rows in a motion toolpath"
-    "$VCRF" verify --toolpath "$out" --surface "$surface" --cutter "$cutter" --tolerance 0.001 --positions-only > "$work/verify.txt" \
+    "$VCRF" verify --toolpath "$out" --surface "$surface" --cutter "$cutter" --tolerance 0.001 > "$work/verify.txt" \
       || { cat "$work/verify.txt"; fail "$surface/$cutter: verify found a gouge or a contact off"; }
     two=$(grep -c ",cut,.*,[-0-9.e]*,[-0-9.e]*,[-0-9.e]*$" "$out" || true)
     echo "$surface $cutter: $(grep 'two contacts' "$work/plan.txt" | tr -s ' ') ; verify: $(head -1 "$work/verify.txt")"
