@@ -22,8 +22,9 @@ constexpr int kTiltIterations = 80;
 /// handful on real passes, this only bounds a pathological one.
 constexpr int kMaxBlendSweeps = 200;
 /// Where the motion between neighbours is checked (the fraction s of the step; the verifier and the
-/// simulator sample it differently, hence the gouge fraction in the options).
-constexpr double kChordSamples[] = {0.25, 0.5, 0.75};
+/// simulator sample it differently, hence the gouge fraction in the options). Eighths: on a mesh the
+/// depth along a move is only piecewise smooth (facets), and quarters missed a 1.25 um peak at s = 0.86.
+constexpr double kChordSamples[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
 /// A tilt this close (radians) to the planned one is the planned one.
 constexpr double kSameTilt = 1e-12;
 /// Where the motion leaves the tolerance at the minimum step, the axis still turns there: a turn by

@@ -566,7 +566,7 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
   if (report.nothing_to_check)
     out << "  nothing to check: the toolpath has no cut row (" << report.positions
         << " rows, all lifts or links): not passed\n";
-  out << "  positions " << report.positions << " (cut " << report.cut_positions << ", lift "
+  out << "  positions " << report.positions << " (cut " << report.cut_positions << ", links and lifts "
       << report.positions - report.cut_positions << "), checked " << report.checked << " with surface in reach, "
       << report.with_p1 << " with p1, " << report.with_p2 << " with p2\n";
   out << "  gouging positions: " << report.gouging << "; deepest penetration ";

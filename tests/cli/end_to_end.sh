@@ -38,14 +38,14 @@ done
 # JSON output, and verify reading it.
 "$VCRF" plan --surface saddle --out "$work/saddle.json" --quiet
 grep -q '"format": "vcrf-toolpath"' "$work/saddle.json" || fail "JSON toolpath"
-"$VCRF" verify --toolpath "$work/saddle.json" --surface saddle --positions-only --quiet | grep -x PASS > /dev/null || fail "verify of JSON"
+"$VCRF" verify --toolpath "$work/saddle.json" --surface saddle --quiet | grep -x PASS > /dev/null || fail "verify of JSON"
 
 # A surface from a file (a bilinear 3 x 2 net, degree 2 by 1), planned over its own XY bounds.
 cat > "$work/part.json" <<'JSON'
 {"type": "bezier", "control_points": [[[0,0,10],[0,40,12]], [[20,0,14],[20,40,15]], [[40,0,10],[40,40,11]]]}
 JSON
 "$VCRF" plan --surface "$work/part.json" --out "$work/part.csv" --side-step 10 --forward-step 4 > "$work/plan.txt"
-"$VCRF" verify --toolpath "$work/part.csv" --surface "$work/part.json" --positions-only --quiet | grep -x PASS > /dev/null || fail "file surface"
+"$VCRF" verify --toolpath "$work/part.csv" --surface "$work/part.json" --quiet | grep -x PASS > /dev/null || fail "file surface"
 
 # A gouging toolpath is caught: lower every cut tip by 0.05 mm.
 awk -F, 'BEGIN{OFS=","} NR>1 && $3=="cut" {$8=$8-0.05} {print}' "$work/saddle-torus.csv" > "$work/gouge.csv"

@@ -17,7 +17,7 @@ plan_and_verify() {  # plan_and_verify NAME SURFACE [options...]
     || { cat "$work/plan.err"; fail "$name: plan"; }
   local mesh_opts=()
   for a in "$@"; do mesh_opts+=("$a"); done
-  "$VCRF" verify --toolpath "$work/$name.csv" --surface "$surface" --positions-only $(printf '%s\n' "$@" | grep -A1 -e '--scale' | tr '\n' ' ') \
+  "$VCRF" verify --toolpath "$work/$name.csv" --surface "$surface" $(printf '%s\n' "$@" | grep -A1 -e '--scale' | tr '\n' ' ') \
     > "$work/verify.txt" || { cat "$work/verify.txt"; fail "$name: verify"; }
   echo "$name: $(grep -E 'two contacts' "$work/plan.txt" | tr -s ' '); $(head -1 "$work/verify.txt")"
 }
@@ -44,7 +44,7 @@ awk -v o="$order" 'BEGIN { exit !(o > 1.6 && o < 2.6) }' || fail "mesh-to-patch 
 "$VCRF" plan --surface "$ROOT/meshes/saddle-fine.stl" --mesh-model smooth "${small[@]}" --out "$work/smooth.csv" \
   > /dev/null 2>&1 || fail "plan --mesh-model smooth"
 "$VCRF" verify --toolpath "$work/smooth.csv" --surface "$ROOT/meshes/saddle-fine.stl" --tolerance 1e-6 \
-  --contact-tolerance 0.01 --positions-only > "$work/verify.txt" 2> /dev/null || { cat "$work/verify.txt"; fail "smooth model: verify"; }
+  --contact-tolerance 0.01 > "$work/verify.txt" 2> /dev/null || { cat "$work/verify.txt"; fail "smooth model: verify"; }
 "$VCRF" compare --surface saddle --with "$ROOT/meshes/saddle-coarse.stl" --with "$ROOT/meshes/saddle-fine.stl" \
   --mesh-model smooth "${small[@]}" --csv "$work/smooth-compare.csv" > "$work/compare.txt" 2> /dev/null
 cat "$work/compare.txt"

@@ -96,7 +96,8 @@ grep -q "is not 'x,y'" "$work/err.txt" || fail "bad polygon message: $(cat "$wor
 
 # Provenance: a JSON toolpath knows its cutter; verify and post refuse another.
 "$VCRF" plan --out "$work/paper.json" --quiet
-for command in "verify --toolpath $work/paper.json" "post --toolpath $work/paper.json --out $work/p.apt"; do
+for command in "verify --toolpath $work/paper.json" "post --toolpath $work/paper.json --out $work/p.apt" \
+    "export --toolpath $work/paper.json --out-dir $work/view"; do
   status=0
   $VCRF $command --ro 5 > /dev/null 2> "$work/err.txt" || status=$?
   [ "$status" -eq 2 ] || fail "$command with another cutter: exit $status, expected 2"

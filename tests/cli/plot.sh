@@ -39,7 +39,7 @@ done
 
 for surface in convex concave saddle; do
   "$VCRF" plan --surface "$surface" --out "$work/$surface.csv" --quiet
-  "$VCRF" verify --toolpath "$work/$surface.csv" --surface "$surface" --simulate --grid 1 --positions-only > "$work/sim.txt"
+  "$VCRF" verify --toolpath "$work/$surface.csv" --surface "$surface" --simulate --grid 1 > "$work/sim.txt"
   gouge=$(awk '/inside the part/{f=1} f && /largest gouge/{print ($3=="none:" ? 0 : $3); exit}' "$work/sim.txt")
   bound=0.001; [ "$surface" = concave ] || bound=0.003
   [[ "$gouge" =~ ^[0-9.eE+-]+$ ]] || { cat "$work/sim.txt"; fail "$surface: no interior gouge line in the report"; }

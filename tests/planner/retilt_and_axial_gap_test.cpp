@@ -122,6 +122,7 @@ TEST_P(Retilt, AnyTiltBetweenZeroAndThePlannedOneIsGougeFreeAndTouchesAtP) {
   EXPECT_GT(tilted, 20);
   VerifyOptions vo;
   vo.tolerance_mm = 1e-3;
+  vo.check_motion = false;  // unrelated poses side by side: each is judged, not the moves between them
   const VerifyReport report = verify_toolpath(path, patch, kTorus, vo);
   EXPECT_TRUE(report.passed) << format_verify_report(report, vo);
   EXPECT_EQ(report.with_p1, static_cast<int>(path.positions.size()));
@@ -160,6 +161,7 @@ TEST(Retilt, OnAMeshModelTheTurnedPoseTouchesTheMeshWithoutGouging) {
   }
   VerifyOptions vo;
   vo.tolerance_mm = 1e-3;
+  vo.check_motion = false;  // unrelated poses side by side: each is judged, not the moves between them
   const VerifyReport report = verify_toolpath(path, mesh, kTorus, vo);
   EXPECT_TRUE(report.passed) << format_verify_report(report, vo);
   EXPECT_LT(report.worst_gouge_mm, 1e-5);
