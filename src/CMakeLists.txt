@@ -27,6 +27,7 @@ add_library(vcrf_core
   simulate/covered_region.cpp
   simulate/simulate.cpp
   io/atomic_file.cpp
+  io/file_reading.cpp
   io/surface_io.cpp
   io/toolpath_io.cpp
   io/mesh_import.cpp

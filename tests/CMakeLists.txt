@@ -60,3 +60,5 @@ add_test(NAME cli_bench
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.sh)
 add_test(NAME cli_sweep
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh)
+add_test(NAME cli_file_errors
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_errors.sh)

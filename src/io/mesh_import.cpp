@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 
 namespace vcrf {
@@ -89,6 +90,7 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
   if (!(options.scale > 0) || !std::isfinite(options.scale))
     throw InputError("mesh scale must be a positive number, got " + std::to_string(options.scale));
   {
+    require_readable(file, "mesh file");
     std::ifstream probe(file, std::ios::binary);
     if (!probe) throw InputError("cannot read mesh file '" + name + "'");
     if (probe.peek() == std::ifstream::traits_type::eof()) throw InputError(name + ": the file is empty");
@@ -151,7 +153,8 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
   if (out.degenerate_triangles_dropped > 0)
     out.warnings.push_back(std::to_string(out.degenerate_triangles_dropped) + " degenerate (zero-area) triangles dropped");
   if (out.boundary_edges > 0)
-    out.warnings.push_back("the mesh is open (" + std::to_string(out.boundary_edges) + " boundary edges)");
+    out.warnings.push_back("the mesh is open (" + std::to_string(out.boundary_edges) +
+                           " boundary edges): expected for a single surface patch, which is machined from above");
   if (out.non_manifold_edges > 0)
     out.warnings.push_back("the mesh is not manifold (" + std::to_string(out.non_manifold_edges) +
                            " edges shared by three triangles or more)");

@@ -1,10 +1,9 @@
 #include "vcrf/surface_io.h"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 
 namespace vcrf {
@@ -51,11 +50,11 @@ BezierPatch parse_bezier_json(const std::string& text, const std::string& origin
 NamedSurface load_surface(const std::string& spec) {
   const auto& names = paper_surface_names();
   if (std::find(names.begin(), names.end(), spec) != names.end()) return {paper_surface(spec), spec, true};
-  std::ifstream in(spec, std::ios::binary);
-  if (!in) throw InputError("cannot read surface '" + spec + "': not a built-in name (convex, concave, saddle) and not a readable file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return {parse_bezier_json(buf.str(), spec), spec, false};
+  const std::string reason = why_unreadable(spec);
+  if (!reason.empty())
+    throw InputError("cannot read surface '" + spec + "': " + reason +
+                     " (and not a built-in name: convex, concave, saddle)");
+  return {parse_bezier_json(read_whole_file(spec, "surface"), spec), spec, false};
 }
 
 }  // namespace vcrf

@@ -3,11 +3,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 
 namespace vcrf {
@@ -277,11 +277,7 @@ void write_toolpath(const Toolpath& path, const std::filesystem::path& file, Too
 }
 
 Toolpath read_toolpath(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot read toolpath file '" + file.string() + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  const std::string text = read_whole_file(file, "toolpath file");
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) throw InputError(file.string() + ": empty toolpath file");
   return text[first] == '{' ? parse_json(text, file.string()) : parse_csv(text, file.string());

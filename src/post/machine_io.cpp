@@ -1,10 +1,9 @@
 // Reading a machine file (JSON, docs/post-processing.md "Machine files").
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 #include "vcrf/post/machine.h"
 
@@ -152,11 +151,7 @@ Machine machine_from_json(const std::string& text, const std::string& origin) {
 }
 
 Machine read_machine(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot read machine file '" + file.string() + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return machine_from_json(text.str(), "machine file '" + file.string() + "'");
+  return machine_from_json(read_whole_file(file, "machine file"), "machine file '" + file.string() + "'");
 }
 
 }  // namespace vcrf
