@@ -11,13 +11,14 @@ namespace vcrf {
 using PlanProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct PlanExecution {
-  /// Worker threads (including the caller's); 0 means one per hardware thread. The result is
+  /// Worker threads (including the caller's); 0 means one per CPU this process may run on. The result is
   /// identical whatever the count: every position is planned on its own, into its own slot.
   int threads = 1;
   PlanProgress progress;  ///< may be empty
 };
 
-/// The worker count `threads` asks for on this machine (at least 1).
+/// The worker count `threads` asks for: itself if positive, else the CPUs of this process's affinity
+/// mask (what `taskset` or a cpuset allows), at least 1.
 [[nodiscard]] int resolve_thread_count(int threads);
 
 }  // namespace vcrf
