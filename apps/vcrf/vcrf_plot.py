@@ -14,7 +14,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.colors import TwoSlopeNorm  # noqa: E402
+from matplotlib.colors import ListedColormap, SymLogNorm  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.ticker import FuncFormatter  # noqa: E402
 
 
 def read_rows(path):
@@ -27,7 +29,17 @@ def as_float(text):
 
 
 def contacts_figure(rows, out, title):
-    fig, (ax_xy, ax_hist) = plt.subplots(1, 2, figsize=(12, 5.5))
+    p1x = [float(r["p1_x"]) for r in rows]
+    p1y = [float(r["p1_y"]) for r in rows]
+    p2 = [r for r in rows if r["p2_x"] != ""]
+    xs = p1x + [float(r["p2_x"]) for r in p2]
+    ys = p1y + [float(r["p2_y"]) for r in p2]
+    # The XY panel as wide as the contacts' extent (equal axes) so that it fills its share of the
+    # figure; the histogram takes the rest.
+    width, height = max(xs) - min(xs), max(ys) - min(ys)
+    aspect = min(max((width + 0.1 * height + 1) / (height + 0.1 * width + 1), 0.25), 3.0)
+    fig, (ax_xy, ax_hist) = plt.subplots(1, 2, figsize=(5.5 * aspect + 6, 6.0),
+                                         gridspec_kw={"width_ratios": [aspect, 1.0]})
     passes = sorted({int(r["pass"]) for r in rows})
     for p in passes:
         mine = [r for r in rows if int(r["pass"]) == p]
@@ -38,14 +50,14 @@ def contacts_figure(rows, out, title):
                    label=f"pass {p}: p2")
     ax_xy.set_xlabel("x (mm)")
     ax_xy.set_ylabel("y (mm)")
-    ax_xy.set_aspect("equal", adjustable="datalim")
+    ax_xy.set_aspect("equal", adjustable="box")
     ax_xy.set_title("contact points")
-    ax_xy.legend(fontsize="small")
+    ax_xy.legend(fontsize="small", loc="best")
     distances = [float(r["distance"]) for r in rows if r["distance"] != ""]
     ax_hist.hist(distances, bins=30, color="tab:blue", edgecolor="white")
     ax_hist.set_xlabel("|p1 - p2| (mm)")
     ax_hist.set_ylabel("positions")
-    ax_hist.set_title(f"distance between the contacts ({len(distances)} of {len(rows)} positions with p2)")
+    ax_hist.set_title(f"distance between the contacts\n({len(distances)} of {len(rows)} positions with p2)")
     fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "contacts.png"), dpi=120)
@@ -53,25 +65,59 @@ def contacts_figure(rows, out, title):
 
 
 def height_map_figure(rows, out, title):
+    """The height of the machined surface above the design. Colours: a symmetric logarithmic scale
+    about zero (linear within LINEAR_MM of it), red for material left, blue for gouges, so that a
+    2 um chord mark and a 0.5 mm ridge look as different as they are. The scallop is judged in the
+    machined region only (docs/simulation.md); the rest of what the tool swept is drawn grey, and
+    where there is no surface, white. The title's figures are verify --simulate's: the largest scallop
+    in the machined region, the deepest gouge anywhere the tool passed."""
+    linear_mm = 1e-3
     xs = sorted({float(r["x"]) for r in rows})
     ys = sorted({float(r["y"]) for r in rows})
     ix = {x: i for i, x in enumerate(xs)}
     iy = {y: j for j, y in enumerate(ys)}
-    grid = [[float("nan")] * len(xs) for _ in ys]
+    nan = float("nan")
+    inside = [[nan] * len(xs) for _ in ys]
+    outside = [[nan] * len(xs) for _ in ys]
+    scallop, gouge = None, None
     for r in rows:
         h = as_float(r["height"])
-        if h is not None and r["covered"] == "1":
-            grid[iy[float(r["y"])]][ix[float(r["x"])]] = h
-    values = [v for row in grid for v in row if v == v]
-    top = max(values + [1e-6])
-    bottom = min(values + [-1e-6])
-    fig, ax = plt.subplots(figsize=(8, 7))
-    image = ax.imshow(grid, origin="lower", extent=(xs[0], xs[-1], ys[0], ys[-1]), cmap="coolwarm",
-                      norm=TwoSlopeNorm(vcenter=0.0, vmin=min(bottom, -top * 1e-3), vmax=top))
-    fig.colorbar(image, ax=ax, label="height of the machined surface above the design (mm)")
+        if h is None:
+            continue
+        i, j = ix[float(r["x"])], iy[float(r["y"])]
+        if r["covered"] == "1":
+            inside[j][i] = h
+            scallop = h if scallop is None else max(scallop, h)
+        else:
+            outside[j][i] = 1.0
+        if -h > 0:
+            gouge = -h if gouge is None else max(gouge, -h)
+    fig, ax = plt.subplots(figsize=(8.5, 7))
+    extent = (xs[0], xs[-1], ys[0], ys[-1]) if len(xs) > 1 and len(ys) > 1 else None
+    ax.imshow(outside, origin="lower", extent=extent, cmap=ListedColormap(["0.55"]), vmin=0, vmax=2)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
-    ax.set_title(f"{title}: simulated height (max {top:.4f} mm, min {bottom:.4f} mm)")
+    handles = [Patch(facecolor="0.55", label="swept, outside the machined region (no scallop judged)"),
+               Patch(facecolor="white", edgecolor="0.5", label="no surface / not under the tool")]
+    if scallop is None:
+        ax.text(0.5, 0.5, "no grid point of the height map is in the machined region\n"
+                "(between the first and the last pass's contacts, within every pass's contacts):\n"
+                "nothing to judge for scallops; try a finer --grid or more passes",
+                transform=ax.transAxes, ha="center", va="center", fontsize=10,
+                bbox={"facecolor": "white", "edgecolor": "0.3"})
+        print("vcrf_plot.py: no grid point is in the machined region: the height map shows none", file=sys.stderr)
+    else:
+        extreme = max(abs(scallop), gouge or 0.0, 10 * linear_mm)
+        norm = SymLogNorm(linthresh=linear_mm, linscale=1.0, vmin=-extreme, vmax=extreme, base=10)
+        image = ax.imshow(inside, origin="lower", extent=extent, cmap="coolwarm", norm=norm)
+        bar = fig.colorbar(image, ax=ax, label="height of the machined surface above the design (mm)\n"
+                           f"symmetric log scale, linear within ±{linear_mm:g} mm")
+        bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize="small", ncol=1)
+    scallop_text = "none in the machined region" if scallop is None else f"{scallop:.4g} mm"
+    gouge_text = "none" if gouge is None else f"{gouge:.4g} mm"
+    ax.set_title(f"{title}\nlargest scallop {scallop_text}, deepest gouge {gouge_text} (as verify --simulate)",
+                 fontsize="medium")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "height_map.png"), dpi=120)
     plt.close(fig)

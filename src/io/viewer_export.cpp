@@ -165,9 +165,18 @@ ViewerData height_map_view(const HeightMap& map) {
   ViewerData d;
   ViewerData::Scalar height{"height_mm", {}}, covered{"covered", {}}, pass{"pass", {}};
   std::vector<int> id(map.surface_z.size(), -1);
+  // The colour scale: the largest scallop in the machined region and the deepest gouge anywhere swept
+  // (the figures vcrf verify --simulate reports); where no point is in the machined region (a part the
+  // passes do not span, a rotated pass pattern), the heights of every swept point.
   double top = 0, bottom = 0;
+  bool any_covered = false;
   for (std::size_t k = 0; k < map.surface_z.size(); ++k)
-    if (std::isfinite(map.height(k)) && map.covered[k]) top = std::max(top, map.height(k)), bottom = std::min(bottom, map.height(k));
+    if (std::isfinite(map.height(k)) && map.covered[k]) any_covered = true, top = std::max(top, map.height(k));
+  for (std::size_t k = 0; k < map.surface_z.size(); ++k)
+    if (std::isfinite(map.height(k))) {
+      bottom = std::min(bottom, map.height(k));
+      if (!any_covered) top = std::max(top, map.height(k));
+    }
   for (int j = 0; j < map.ny; ++j)
     for (int i = 0; i < map.nx; ++i) {
       const std::size_t k = map.at(i, j);
@@ -178,11 +187,17 @@ ViewerData height_map_view(const HeightMap& map) {
       height.values.push_back(h);
       covered.values.push_back(map.covered[k]);
       pass.values.push_back(map.pass[k]);
-      // White at 0, towards red for material left, towards blue for gouges (each to its own extreme).
+      // White at 0, towards red for material left, towards blue for gouges (each to its own extreme);
+      // material outside the machined region (not a scallop) in grey, darker for more.
       const double r = h >= 0 ? (top > 0 ? std::min(1.0, h / top) : 0.0) : 0.0;
       const double b = h < 0 ? (bottom < 0 ? std::min(1.0, h / bottom) : 0.0) : 0.0;
       auto byte = [](double v) { return static_cast<unsigned char>(std::lround(255 * std::clamp(v, 0.0, 1.0))); };
-      d.colours.push_back({byte(1 - b), byte(1 - r - b), byte(1 - r)});
+      if (any_covered && !map.covered[k] && h >= 0) {
+        const unsigned char grey = byte(0.85 - 0.45 * r);
+        d.colours.push_back({grey, grey, grey});
+      } else {
+        d.colours.push_back({byte(1 - b), byte(1 - r - b), byte(1 - r)});
+      }
     }
   for (int j = 0; j + 1 < map.ny; ++j)
     for (int i = 0; i + 1 < map.nx; ++i) {
