@@ -23,7 +23,49 @@ Plans the reference's footprint (the paper's for a built-in surface, else its XY
 reference and on every --with part (a Bézier surface, or a mesh in any format assimp reads), and
 reports how far each result is from the reference's: drop, tilt, first and second contacts. For
 meshes the table gives the mean edge length and the observed order of convergence between
-consecutive --with parts (2 for a difference that shrinks quadratically with the spacing).)";
+consecutive --with parts (2 for a difference that shrinks quadratically with the spacing).
+
+The parts must be in the same coordinates. If the --with parts are not, --with-scale, --with-rotate-z
+and --with-translate move every one of them into the reference's: p' = Rz(angle) (scale p) + t, the
+rotation about the z axis through the origin (a rotation about z keeps a part machinable from above).)";
+
+/// The placement of the --with parts in the reference's coordinates: p' = Rz(rotate_z) (scale p) + translate.
+struct Placement {
+  double scale = 1;
+  double rotate_z_deg = 0;
+  std::string translate_text = "0,0,0";
+  [[nodiscard]] bool identity() const { return scale == 1 && rotate_z_deg == 0 && translation() == Vec3::Zero(); }
+  /// @throw InputError if --with-translate is not three numbers.
+  [[nodiscard]] Vec3 translation() const {
+    Vec3 t;
+    char extra = 0;
+    if (std::sscanf(translate_text.c_str(), "%lf,%lf,%lf%c", &t.x(), &t.y(), &t.z(), &extra) != 3 || !t.allFinite())
+      throw InputError("--with-translate must be three numbers X,Y,Z in mm, got '" + translate_text + "'");
+    return t;
+  }
+  [[nodiscard]] Vec3 apply(const Vec3& p) const {
+    const double a = rotate_z_deg * M_PI / 180, c = std::cos(a), s = std::sin(a);
+    const Vec3 q = scale * p;
+    return Vec3(c * q.x() - s * q.y(), s * q.x() + c * q.y(), q.z()) + translation();
+  }
+};
+
+/// `part` moved by `placement`: a mesh's vertices, a patch's control points (a Bézier patch is
+/// affine invariant, so moving its net moves the surface exactly).
+Part placed(Part part, const Placement& placement) {
+  if (placement.identity()) return part;
+  if (!(placement.scale > 0) || !std::isfinite(placement.scale) || !std::isfinite(placement.rotate_z_deg))
+    throw InputError("--with-scale must be a positive number and --with-rotate-z a finite angle");
+  if (part.mesh)
+    for (Vec3& v : part.mesh->vertices) v = placement.apply(v);
+  if (part.patch) {
+    std::vector<std::vector<Vec3>> net(part.patch->degree_u() + 1);
+    for (int i = 0; i <= part.patch->degree_u(); ++i)
+      for (int j = 0; j <= part.patch->degree_v(); ++j) net[i].push_back(placement.apply(part.patch->control_point(i, j)));
+    part.patch = BezierPatch(std::move(net));
+  }
+  return part;
+}
 
 /// Mean edge length of a mesh, mm (0 for a patch).
 double mean_edge(const Part& part) {
@@ -61,10 +103,16 @@ int run_compare(const std::vector<std::string>& args) {
   CutterArgs cutter_args;
   MeshImportOptions mesh_opt;
   PlanArgs plan_args;
+  Placement placement;
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("surface", po::value(&reference_spec)->default_value(reference_spec), "the reference part")
       ("with", po::value(&others)->required(), "a part to compare with the reference (repeatable)")
+      ("with-scale", decimal_value(&placement.scale), "multiply the --with parts' coordinates by this (after --scale)")
+      ("with-rotate-z", decimal_value(&placement.rotate_z_deg),
+       "then rotate the --with parts by this angle about the z axis through the origin, degrees (counter-clockwise seen from +z)")
+      ("with-translate", po::value(&placement.translate_text)->default_value(placement.translate_text),
+       "then move the --with parts by X,Y,Z, mm")
       ("csv", po::value(&csv_file), "write the per-position differences to this CSV file")
       ("quiet,q", "no progress display on the terminal");
   add_mesh_options(desc, mesh_opt);
@@ -73,6 +121,7 @@ int run_compare(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const Cutter cutter = cutter_args.cutter();
+  (void)placed(Part{}, placement);  // a bad placement is refused before any planning
   // A progress line per input planned, on the terminal only (the table goes to stdout).
   std::unique_ptr<ProgressDisplay> display;
   const auto show = [&](const std::string& name) -> PlanProgress {
@@ -82,18 +131,21 @@ int run_compare(const std::vector<std::string>& args) {
 
   const Part reference = load_part(reference_spec, mesh_opt, false);
   const auto reference_surface = part_surface(reference, plan_args.sample_spacing_mm, plan_args.mesh_model);
-  const auto footprint = resolve_footprint(vm, plan_args, reference.built_in, reference_surface->bounds());
+  const auto footprint = resolve_footprint(vm, plan_args, reference.built_in, part_bounds(reference, *reference_surface));
+  warn_if_tool_larger(reference, part_bounds(reference, *reference_surface), cutter, false);
+  int name_width = 34;  // the input column fits the longest name
+  for (const std::string& spec : others) name_width = std::max(name_width, static_cast<int>(spec.size()));
   const Toolpath ref_path = Planner(*reference_surface, cutter, plan_args.options).plan(footprint, {plan_args.threads, show(reference.name)});
   display.reset();
 
   std::string csv = "input,pass,index,fx,fy,d_drop,d_tilt_deg,d_tip,d_p1,d_p2,status_reference,status_input\n";
   std::printf("vcrf compare: reference %s, %s cutter Ro = %g mm, Ri = %g mm, %zu footprint points\n\n",
               reference.name.c_str(), std::string(to_string(cutter.kind)).c_str(), cutter.ro, cutter.ri, footprint.size());
-  std::printf("%-34s %10s %10s %10s %10s %10s %10s %10s %10s %8s %6s %6s %8s\n", "input", "edge mm", "drop max",
+  std::printf("%-*s %10s %10s %10s %10s %10s %10s %10s %10s %8s %6s %6s %8s\n", name_width, "input", "edge mm", "drop max",
               "drop mean", "tilt max", "tilt mean", "tip max", "p1 max", "p2 max", "status", "order", "tip-o", "time s");
   double previous_edge = 0, previous_drop = 0, previous_tip = 0;
   for (const std::string& spec : others) {
-    const Part part = load_part(spec, mesh_opt, false);
+    const Part part = placed(load_part(spec, mesh_opt, false), placement);
     const auto t0 = std::chrono::steady_clock::now();
     const auto surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
     const Toolpath path = Planner(*surface, cutter, plan_args.options).plan(footprint, {plan_args.threads, show(spec)});
@@ -119,7 +171,7 @@ int run_compare(const std::vector<std::string>& args) {
       if (!(previous_edge > 0 && edge > 0 && previous > 0 && now > 0 && previous_edge != edge)) return std::string("-");
       return fmt(std::log(previous / now) / std::log(previous_edge / edge));
     };
-    std::printf("%-34s %10s %10s %10s %10s %10s %10s %10s %10s %8d %6s %6s %8.2f\n", spec.c_str(),
+    std::printf("%-*s %10s %10s %10s %10s %10s %10s %10s %10s %8d %6s %6s %8.2f\n", name_width, spec.c_str(),
                 edge > 0 ? fmt(edge).c_str() : "patch", fmt(d.drop.max).c_str(), fmt(d.drop.mean()).c_str(),
                 fmt(d.tilt.max).c_str(), fmt(d.tilt.mean()).c_str(), fmt(d.tip.max).c_str(), fmt(d.p1.max).c_str(),
                 fmt(d.p2.max).c_str(), d.status_changes, order_of(previous_drop, d.drop.max).c_str(),
