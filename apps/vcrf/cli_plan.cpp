@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "vcrf/error.h"
 #include "vcrf/planner.h"
+#include "vcrf/smoothed_mesh_surface.h"
 #include "vcrf/toolpath_io.h"
 
 namespace vcrf::cli {
@@ -102,7 +103,8 @@ int run_plan(const std::vector<std::string>& args) {
   prepare_post(vm, format, post_args);  // reads the machine file now: a bad one fails before planning
   const Part part = load_part(surface_spec, mesh_opt, vm.count("quiet") > 0);
   const std::unique_ptr<PartSurface> surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
-  const auto footprint = resolve_footprint(vm, plan_args, part.built_in, surface->bounds());
+  const auto footprint = resolve_footprint(vm, plan_args, part.built_in, part_bounds(part, *surface));
+  warn_if_tool_larger(part, part_bounds(part, *surface), cutter, vm.count("quiet") > 0);
 
   const auto t0 = std::chrono::steady_clock::now();
   const Planner planner(*surface, cutter, plan_args.options);
@@ -114,7 +116,13 @@ int run_plan(const std::vector<std::string>& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (post) write_post_output(path, cutter, format, post_args, out);
   else write_toolpath(path, out, out_format);
-  if (!vm.count("quiet")) print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out);
+  if (!vm.count("quiet")) {
+    print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out);
+    if (const auto* smooth = dynamic_cast<const SmoothedMeshSurface*>(surface.get()))
+      std::printf("  mesh vs model  %.3g mm  (the mesh's largest deviation from its smooth model: contacts can stay off\n"
+                  "                 the tool by this much; vcrf verify --contact-tolerance auto accepts it)\n",
+                  smooth->max_deviation_from_mesh());
+  }
   return kExitOk;
 }
 

@@ -35,6 +35,7 @@ int run_verify(const std::vector<std::string>& args) {
   CutterArgs cutter_args;
   MeshImportOptions mesh_opt;
   VerifyOptions opt;
+  std::string contact_tolerance_text = shortest_decimal(opt.contact_tolerance_mm);
   SimulateOptions sim;
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
@@ -44,23 +45,25 @@ int run_verify(const std::vector<std::string>& args) {
   add_mesh_options(desc, mesh_opt);
   add_cutter_options(desc, cutter_args);
   desc.add_options()
-      ("tolerance", po::value(&opt.tolerance_mm)->default_value(opt.tolerance_mm), "largest gouge and contact error accepted, mm")
-      ("contact-tolerance", po::value(&opt.contact_tolerance_mm)->default_value(opt.contact_tolerance_mm),
-       "largest contact error accepted, mm, if not --tolerance (negative); e.g. the chord deviation of a mesh "
-       "planned with --mesh-model smooth")
-      ("sample-spacing", po::value(&opt.sample_spacing_mm)->default_value(opt.sample_spacing_mm),
+      ("tolerance", decimal_value(&opt.tolerance_mm), "largest gouge and contact error accepted, mm")
+      ("contact-tolerance", po::value(&contact_tolerance_text)->default_value(contact_tolerance_text),
+       "largest contact error accepted, mm, if not --tolerance (negative); or auto: --tolerance plus the mesh's "
+       "deviation from its smooth model, the gap a plan with --mesh-model smooth leaves (vcrf plan prints it)")
+      ("sample-spacing", decimal_value(&opt.sample_spacing_mm),
        "spacing of the verifier's dense surface samples, mm")
       ("simulate", "also simulate the machined surface: largest scallop and gouge between positions")
-      ("grid", po::value(&sim.grid_mm)->default_value(sim.grid_mm), "--simulate: XY spacing of the height map, mm")
+      ("grid", decimal_value(&sim.grid_mm), "--simulate: XY spacing of the height map, mm")
       ("sub-steps", po::value(&sim.sub_steps)->default_value(sim.sub_steps),
        "--simulate: poses sampled per step before the lowest is refined")
       ("map", po::value(&map_file), "--simulate: write the height map to this CSV file")
-      ("quiet,q", "print only the verdict line");
+      ("quiet,q", "print only PASS or FAIL (the exit code says the same: 0 or 1)");
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const bool quiet = vm.count("quiet") > 0;
   const Cutter cutter = cutter_args.cutter();
   const Part part = load_part(surface_spec, mesh_opt, quiet);
+  std::string contact_note;
+  opt.contact_tolerance_mm = contact_tolerance(contact_tolerance_text, part, opt.tolerance_mm, contact_note);
   const Toolpath path = read_toolpath(toolpath_file);
   ProgressDisplay verifying("verifying", "positions", !quiet);
   opt.progress = [&](std::size_t done, std::size_t total) { verifying.update(done, total); };
@@ -80,7 +83,7 @@ int run_verify(const std::vector<std::string>& args) {
     if (!map_file.empty()) simulation_text += "  height map       written to " + map_file + "\n";
   }
   if (quiet) std::cout << (passed ? "PASS" : "FAIL") << "\n";
-  else std::cout << format_verify_report(report, opt) << simulation_text;
+  else std::cout << contact_note << format_verify_report(report, opt) << simulation_text;
   return passed ? kExitOk : kExitCheckFailed;
 }
 

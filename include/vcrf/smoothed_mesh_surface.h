@@ -32,6 +32,12 @@ class SmoothedMeshSurface final : public PartSurface {
 
   [[nodiscard]] const MeshSurface& exact() const { return exact_; }
 
+  /// The mesh's largest vertical distance from this model, mm, over ten points of every upper-envelope
+  /// triangle (its centroid, edge midpoints and the points a third of the way along its edges; the
+  /// model meets the mesh at the vertices). It bounds how far a smoothed plan's reported contact can
+  /// stay off the tool (docs/meshes.md): `vcrf verify --contact-tolerance auto` accepts it.
+  [[nodiscard]] double max_deviation_from_mesh() const;
+
  private:
   /// A vertex's fitted quadric: gradient (gx, gy) and Hessian (hxx, hxy, hyy) at the vertex.
   struct Quadric {

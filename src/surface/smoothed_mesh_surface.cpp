@@ -148,4 +148,23 @@ std::optional<LocalShape> SmoothedMeshSurface::local_shape(const Vec2& xy) const
   return s;
 }
 
+double SmoothedMeshSurface::max_deviation_from_mesh() const {
+  // Barycentric points inside a facet where the blend (a cubic) is compared with the facet's plane.
+  static constexpr double kPoints[][3] = {{1. / 3, 1. / 3, 1. / 3}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5},
+                                          {2. / 3, 1. / 3, 0},       {1. / 3, 2. / 3, 0}, {0, 2. / 3, 1. / 3},
+                                          {0, 1. / 3, 2. / 3},       {2. / 3, 0, 1. / 3}, {1. / 3, 0, 2. / 3}};
+  const TriangleMesh& m = exact_.mesh();
+  double worst = 0;
+  for (std::size_t k = 0; k < m.triangles.size(); ++k) {
+    if (!top_[k]) continue;
+    const auto& t = m.triangles[k];
+    for (const auto& w : kPoints) {
+      const Vec3 on_facet = w[0] * m.vertices[t[0]] + w[1] * m.vertices[t[1]] + w[2] * m.vertices[t[2]];
+      const auto b = blend(on_facet.head<2>());
+      if (b) worst = std::max(worst, std::abs(b->z - on_facet.z()));
+    }
+  }
+  return worst;
+}
+
 }  // namespace vcrf
