@@ -1,10 +1,13 @@
 #include "cli_common.h"
 
 
-#include <fstream>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
-#include <sstream>
 
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 #include "vcrf/mesh_surface.h"
 #include "vcrf/patch_surface.h"
@@ -19,6 +22,54 @@ Cutter CutterArgs::cutter() const {
   return c;
 }
 
+std::string shortest_decimal(double v) {
+  char text[32];
+  const auto written = std::to_chars(text, text + sizeof(text), v);  // shortest round trip
+  return std::string(text, written.ptr);
+}
+
+po::typed_value<double>* decimal_value(double* target) {
+  return po::value(target)->default_value(*target, shortest_decimal(*target));
+}
+
+Box3 part_bounds(const Part& part, const PartSurface& surface) {
+  return part.mesh ? part.mesh->bounds() : surface.bounds();
+}
+
+void warn_if_tool_larger(const Part& part, const Box3& bounds, const Cutter& cutter, bool quiet) {
+  const double diameter = 2 * (cutter.ro + cutter.ri);
+  const Vec3 size = bounds.max - bounds.min;
+  if (quiet || !(size.x() < diameter && size.y() < diameter)) return;
+  std::cerr << "vcrf: warning: " << part.name << ": the tool (diameter " << shortest_decimal(diameter)
+            << " mm) is larger than the part (" << shortest_decimal(size.x()) << " x " << shortest_decimal(size.y())
+            << " mm in XY): every position rests on the part's rim\n";
+}
+
+double smooth_model_deviation(const TriangleMesh& mesh) {
+  constexpr double kSpacingMm = 1.0;  // the deviation does not depend on the samples' spacing
+  return SmoothedMeshSurface(mesh, kSpacingMm).max_deviation_from_mesh();
+}
+
+double contact_tolerance(const std::string& text, const Part& part, double tolerance, std::string& note) {
+  if (text == "auto") {
+    if (!part.mesh) {
+      note = "contact tolerance auto: " + shortest_decimal(tolerance) + " mm (a patch: --tolerance)\n";
+      return tolerance;
+    }
+    const double deviation = smooth_model_deviation(*part.mesh);
+    char line[200];
+    std::snprintf(line, sizeof line, "contact tolerance auto: %.3g mm (--tolerance + the mesh's deviation from its smooth model, %.3g mm)\n",
+                  tolerance + deviation, deviation);
+    note = line;
+    return tolerance + deviation;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw InputError("--contact-tolerance must be a number of mm or auto, not '" + text + "'");
+  return v;
+}
+
 void add_cutter_options(po::options_description& desc, CutterArgs& args) {
   desc.add_options()
       ("cutter", po::value(&args.kind)->default_value(args.kind),
@@ -30,7 +81,7 @@ void add_cutter_options(po::options_description& desc, CutterArgs& args) {
 
 void add_mesh_options(po::options_description& desc, MeshImportOptions& options) {
   desc.add_options()
-      ("scale", po::value(&options.scale)->default_value(options.scale),
+      ("scale", decimal_value(&options.scale),
        "mesh parts: multiply coordinates by this to get mm (25.4 for inches, 1000 for metres)")
       ("mesh-index", po::value(&options.mesh_index)->default_value(options.mesh_index),
        "mesh parts: which mesh of a multi-mesh file, from 0 (-1 joins them all)");
@@ -62,12 +113,7 @@ std::unique_ptr<PartSurface> part_surface(const Part& part, double spacing_mm, c
 }
 
 std::string read_text_file(const std::string& file, const std::string& what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("cannot read " + what + " '" + file + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError("cannot read " + what + " '" + file + "' (read failed)");
-  return text.str();
+  return read_whole_file(file, what);
 }
 
 bool parse_or_help(const std::vector<std::string>& args, const po::options_description& desc,

@@ -48,6 +48,30 @@ void add_mesh_options(po::options_description& desc, MeshImportOptions& options)
 [[nodiscard]] std::unique_ptr<PartSurface> part_surface(const Part& part, double spacing_mm,
                                                         const std::string& mesh_model = "exact");
 
+/// The shortest decimal text that reads back as `v` ("0.2", not "0.20000000000000001").
+[[nodiscard]] std::string shortest_decimal(double v);
+
+/// An option bound to `target` whose default, shown by --help, is its current value as
+/// shortest_decimal() writes it.
+[[nodiscard]] po::typed_value<double>* decimal_value(double* target);
+
+/// The part's bounds, of which the default footprint covers the XY extent: a mesh's are those of its
+/// vertices (not of the samples that hit it, which stop short of a part's rounded edges), a patch's
+/// those of its surface.
+[[nodiscard]] Box3 part_bounds(const Part& part, const PartSurface& surface);
+
+/// Warns on stderr (unless `quiet`) when the tool is wider than the part in both x and y: every
+/// position then rests on the part's rim or corners, which is rarely what was meant.
+void warn_if_tool_larger(const Part& part, const Box3& bounds, const Cutter& cutter, bool quiet);
+
+/// The mesh's largest vertical distance from its smooth model (--mesh-model smooth), mm: the gap a
+/// smoothed plan's contacts can leave (SmoothedMeshSurface::max_deviation_from_mesh).
+[[nodiscard]] double smooth_model_deviation(const TriangleMesh& mesh);
+
+/// verify's --contact-tolerance: a number of mm, or "auto": `tolerance` plus the mesh's deviation from its
+/// smooth model (for a patch, `tolerance`); `note` gets a line saying what auto chose. @throw InputError
+[[nodiscard]] double contact_tolerance(const std::string& text, const Part& part, double tolerance, std::string& note);
+
 /// Adds --cutter, --ro, --ri.
 void add_cutter_options(po::options_description& desc, CutterArgs& args);
 

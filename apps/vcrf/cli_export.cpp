@@ -45,9 +45,9 @@ int run_export(const std::vector<std::string>& args) {
   add_cutter_options(desc, cutter_args);
   desc.add_options()
       ("glyph-every", po::value(&glyph_every)->default_value(glyph_every), "a tool glyph every N cut positions (0: none)")
-      ("axis-length", po::value(&axis_length)->default_value(axis_length), "length of the axis segments, mm")
+      ("axis-length", decimal_value(&axis_length), "length of the axis segments, mm")
       ("cells", po::value(&cells)->default_value(cells), "Bézier parts: cells per side of the surface mesh")
-      ("grid", po::value(&sim.grid_mm)->default_value(sim.grid_mm), "height map grid, mm")
+      ("grid", decimal_value(&sim.grid_mm), "height map grid, mm")
       ("no-map", "do not simulate or write the height map")
       ("quiet,q", "print nothing but errors");
   po::variables_map vm;

@@ -36,7 +36,12 @@ int run_post(const std::vector<std::string>& args) {
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
 
   const Cutter cutter = cutter_args.cutter();
-  if (format.empty()) format = format_from_extension(out);
+  if (format.empty()) {
+    format = format_from_extension(out);
+    if (!is_post_format(format))
+      throw InputError("cannot tell the format from --out '" + out +
+                       "': give --format apt or gcode, or an extension .apt/.cl/.cls or .nc/.ngc/.gcode");
+  }
   if (!is_post_format(format)) throw InputError("--format must be apt or gcode, not '" + format + "'");
   prepare_post(vm, format, post_args);
   const Toolpath path = read_toolpath(toolpath_file);

@@ -47,7 +47,7 @@ void check_settings(const SweepSettings& s) {
   positive(s.max_tilt_deg, "--max-tilt");
   positive(s.verify.tolerance_mm, "--verify-tolerance");
   positive(s.verify.sample_spacing_mm, "--verify-spacing");
-  if (s.threads < 0) throw InputError("--threads must be 0 (one per hardware thread) or a positive count");
+  if (s.threads < 0) throw InputError("--threads must be 0 (one per CPU this process may run on) or a positive count");
 }
 
 /// The settings every run shares, as text for the grid id (threads leave the results unchanged).
@@ -111,14 +111,14 @@ int run_sweep(const std::vector<std::string>& args) {
       ("x-end", po::value<double>(), "footprint extent: last x, mm")
       ("y-start", po::value<double>(), "footprint extent: first y, mm")
       ("y-end", po::value<double>(), "footprint extent: last y, mm")
-      ("sample-spacing", po::value(&settings.sample_spacing_mm)->default_value(settings.sample_spacing_mm),
+      ("sample-spacing", decimal_value(&settings.sample_spacing_mm),
        "spacing of the planner's coarse surface samples, mm")
-      ("max-tilt", po::value(&settings.max_tilt_deg)->default_value(settings.max_tilt_deg), "largest tilt searched, degrees")
+      ("max-tilt", decimal_value(&settings.max_tilt_deg), "largest tilt searched, degrees")
       ("threads", po::value(&settings.threads)->default_value(settings.threads),
-       "planner threads per run (0: one per hardware thread)")
-      ("verify-tolerance", po::value(&settings.verify.tolerance_mm)->default_value(settings.verify.tolerance_mm),
+       "planner threads per run (0: one per CPU this process may run on)")
+      ("verify-tolerance", decimal_value(&settings.verify.tolerance_mm),
        "the verifier's largest accepted gouge and contact error, mm")
-      ("verify-spacing", po::value(&settings.verify.sample_spacing_mm)->default_value(settings.verify.sample_spacing_mm),
+      ("verify-spacing", decimal_value(&settings.verify.sample_spacing_mm),
        "the verifier's dense sample spacing, mm");
   add_mesh_options(desc, mesh_opt);
   desc.add_options()("quiet,q", "print nothing but errors");

@@ -27,8 +27,8 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
   PlanOptions& opt = a.options;
   FootprintSpec& fp = a.footprint;
   desc.add_options()
-      ("side-step", po::value(&fp.side_step)->default_value(fp.side_step), "distance between passes, mm")
-      ("forward-step", po::value(&fp.forward_step)->default_value(fp.forward_step), "distance between positions along a pass, mm")
+      ("side-step", decimal_value(&fp.side_step), "distance between passes, mm")
+      ("forward-step", decimal_value(&fp.forward_step), "distance between positions along a pass, mm")
       ("x-start", po::value<double>(), "footprint extent: first x, mm (default 0, or the part's bounds)")
       ("x-end", po::value<double>(), "footprint extent: last x, mm (default 150, or the part's bounds)")
       ("y-start", po::value<double>(), "footprint extent: first y, mm")
@@ -37,13 +37,13 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
        "y: passes run along y, stepping over in x (the paper's); x: the other way round")
       ("zigzag", po::bool_switch(&fp.zigzag), "reverse every other pass")
       ("no-lifts", "omit the lift positions at the ends of each pass")
-      ("lift-clearance", po::value(&opt.lift_clearance_mm)->default_value(opt.lift_clearance_mm),
+      ("lift-clearance", decimal_value(&opt.lift_clearance_mm),
        "height of a lift position above the dropped tip, mm")
-      ("sample-spacing", po::value(&a.sample_spacing_mm)->default_value(a.sample_spacing_mm),
+      ("sample-spacing", decimal_value(&a.sample_spacing_mm),
        "spacing of the coarse surface samples the rays start from, mm (refinement then converges past it)")
-      ("drop-tolerance", po::value(&opt.drop_tolerance_mm)->default_value(opt.drop_tolerance_mm), "accuracy of the drop, mm")
-      ("tilt-tolerance", po::value(&opt.tilt_tolerance_deg)->default_value(opt.tilt_tolerance_deg), "accuracy of the tilt, degrees")
-      ("max-tilt", po::value(&opt.max_tilt_deg)->default_value(opt.max_tilt_deg), "largest tilt searched, degrees")
+      ("drop-tolerance", decimal_value(&opt.drop_tolerance_mm), "accuracy of the drop, mm")
+      ("tilt-tolerance", decimal_value(&opt.tilt_tolerance_deg), "accuracy of the tilt, degrees")
+      ("max-tilt", decimal_value(&opt.max_tilt_deg), "largest tilt searched, degrees")
       ("sense", po::value(&a.sense)->default_value(a.sense),
        "rotation sense about the pseudo-insert axis: smaller (the smaller |tilt|), positive (lowers the "
        "side of the tool opposite P), negative")
@@ -55,10 +55,10 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
       ("strategy", po::value(&a.strategy)->default_value(a.strategy),
        "refined (default: coarse samples, then refinement on the exact surface) or full-grid (the paper's "
        "scheme: every point of a fixed grid under the shadow, nothing refined; the bench's baseline)")
-      ("full-grid-spacing", po::value(&opt.full_grid_spacing_mm)->default_value(opt.full_grid_spacing_mm),
+      ("full-grid-spacing", decimal_value(&opt.full_grid_spacing_mm),
        "full-grid only: grid spacing on the surface, mm (0: fine enough for --drop-tolerance)")
       ("threads", po::value(&a.threads)->default_value(a.threads),
-       "worker threads (0: one per hardware thread); the toolpath is identical for any count");
+       "worker threads (0: one per CPU this process may run on, e.g. under taskset); the toolpath is identical for any count");
 }
 
 std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanArgs& a, bool built_in,
@@ -85,7 +85,7 @@ std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanA
   if (vm.count("y-end")) (along_y ? fp.along_end : fp.across_end) = vm["y-end"].as<double>();
   fp.lifts = vm.count("no-lifts") == 0;
   if (a.threads < 0 || a.threads > kMaxThreads)
-    throw InputError("--threads must be 0 (one per hardware thread) or a count up to " + std::to_string(kMaxThreads));
+    throw InputError("--threads must be 0 (one per CPU this process may run on) or a count up to " + std::to_string(kMaxThreads));
   return make_footprint(fp);
 }
 

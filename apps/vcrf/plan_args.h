@@ -18,7 +18,7 @@ struct PlanArgs {
   std::string pass_direction = "y";
   std::string strategy = "refined";
   std::string mesh_model = "exact";
-  int threads = 0;  ///< 0: one per hardware thread
+  int threads = 0;  ///< 0: one per CPU this process may run on
 };
 
 /// Adds the footprint, accuracy and tilt options.

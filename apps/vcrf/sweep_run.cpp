@@ -43,7 +43,7 @@ SweepOutcome run_sweep_case(const SweepRun& run, const Part& part, const PartSur
   plan_args.footprint.side_step = run.side_step;
   plan_args.footprint.forward_step = run.forward_step;
   plan_args.threads = settings.threads;
-  const auto footprint = resolve_footprint(vm, plan_args, part.built_in, surface.bounds());
+  const auto footprint = resolve_footprint(vm, plan_args, part.built_in, part_bounds(part, surface));
 
   SweepOutcome out;
   out.threads = resolve_thread_count(settings.threads);

@@ -14,7 +14,7 @@ namespace vcrf::cli {
 struct SweepSettings {
   double sample_spacing_mm = 1.0;  ///< the planner's coarse samples
   double max_tilt_deg = 60;
-  int threads = 0;  ///< 0: one per hardware thread
+  int threads = 0;  ///< 0: one per CPU this process may run on
   VerifyOptions verify;
 };
 

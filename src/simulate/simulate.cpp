@@ -306,7 +306,7 @@ std::string describe_scallop(const MapExtreme& e) {
 std::string describe_gouge(const MapExtreme& e) {
   if (!e.found()) return "none (no grid point is under the tool)";
   if (e.mm > 0) return number(e.mm, "%.6f") + " mm " + where(e);
-  return "none: the swept tool stays at least " + number(-e.mm, "%.6f") + " mm above the surface";
+  return "none: the swept tool stays at least " + number(-e.mm, "%.3g") + " mm above the surface";
 }
 
 }  // namespace
