@@ -2,6 +2,7 @@
 // of the simulated machined surface, as PNG, through the bundled matplotlib script.
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "cli_common.h"
@@ -43,6 +44,20 @@ std::vector<int> parse_passes(const std::string& text) {
   return passes;
 }
 
+/// @throw InputError naming every asked pass that has no cut position in `path`, and the passes it has.
+void refuse_missing_passes(const Toolpath& path, const std::vector<int>& passes) {
+  std::set<int> present;
+  for (const ToolPosition& p : path.positions)
+    if (p.kind == PositionKind::Cut) present.insert(p.pass);
+  std::string missing;
+  for (int p : passes)
+    if (!present.count(p)) missing += (missing.empty() ? "" : ", ") + std::to_string(p);
+  if (missing.empty()) return;
+  const std::string has = present.empty() ? std::string("none")
+                                          : std::to_string(*present.begin()) + " to " + std::to_string(*present.rbegin());
+  throw InputError("--passes: the toolpath has no pass " + missing + " (its passes with cuts: " + has + ")");
+}
+
 }  // namespace
 
 int run_plot(const std::vector<std::string>& args) {
@@ -59,7 +74,7 @@ int run_plot(const std::vector<std::string>& args) {
   add_mesh_options(desc, mesh_opt);
   add_cutter_options(desc, cutter_args);
   desc.add_options()
-      ("grid", po::value(&sim.grid_mm)->default_value(sim.grid_mm), "height map grid, mm")
+      ("grid", decimal_value(&sim.grid_mm), "height map grid, mm")
       ("no-map", "contacts only: no simulation, no heat map")
       ("quiet,q", "print nothing but errors");
   po::variables_map vm;
@@ -71,6 +86,7 @@ int run_plot(const std::vector<std::string>& args) {
   const Cutter cutter = cutter_args.cutter();
   const Part part = load_part(surface_spec, mesh_opt, quiet);
   const Toolpath path = read_toolpath(toolpath_file);
+  refuse_missing_passes(path, passes);
   if (!vm.count("no-map")) sim.validate();  // before anything is written
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);

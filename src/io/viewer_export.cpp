@@ -161,6 +161,13 @@ ViewerData tool_glyphs_view(const Toolpath& path, const Cutter& cutter, int ever
   return d;
 }
 
+namespace {
+
+/// log10(1 + h / 0.001 mm): linear within a micrometre of zero, a decade per step beyond.
+double symlog(double h_mm) { return std::log10(1 + h_mm / 1e-3); }
+
+}  // namespace
+
 ViewerData height_map_view(const HeightMap& map) {
   ViewerData d;
   ViewerData::Scalar height{"height_mm", {}}, covered{"covered", {}}, pass{"pass", {}};
@@ -187,10 +194,12 @@ ViewerData height_map_view(const HeightMap& map) {
       height.values.push_back(h);
       covered.values.push_back(map.covered[k]);
       pass.values.push_back(map.pass[k]);
-      // White at 0, towards red for material left, towards blue for gouges (each to its own extreme);
-      // material outside the machined region (not a scallop) in grey, darker for more.
-      const double r = h >= 0 ? (top > 0 ? std::min(1.0, h / top) : 0.0) : 0.0;
-      const double b = h < 0 ? (bottom < 0 ? std::min(1.0, h / bottom) : 0.0) : 0.0;
+      // White at 0, towards red for material left, towards blue for gouges (each to its own extreme),
+      // on the symmetric log scale of vcrf plot's height map: a 10 mm lift at a pass's end does not
+      // wash out the 0.5 mm ridges (nor they the 2 um chord marks). Material outside the machined
+      // region (not a scallop) is grey, darker for more.
+      const double r = h >= 0 ? (top > 0 ? std::min(1.0, symlog(h) / symlog(top)) : 0.0) : 0.0;
+      const double b = h < 0 ? (bottom < 0 ? std::min(1.0, symlog(-h) / symlog(-bottom)) : 0.0) : 0.0;
       auto byte = [](double v) { return static_cast<unsigned char>(std::lround(255 * std::clamp(v, 0.0, 1.0))); };
       if (any_covered && !map.covered[k] && h >= 0) {
         const unsigned char grey = byte(0.85 - 0.45 * r);

@@ -19,7 +19,11 @@ for png in contacts height_map; do
 done
 "$VCRF" plot --toolpath "$work/saddle.csv" --surface saddle --passes 99 --out-dir "$work/p2" --quiet 2> "$work/err.txt" \
   && fail "plot of a pass that does not exist succeeded"
-grep -q "no cut position" "$work/err.txt" || fail "no clear error for an empty pass list"
+grep -q "no pass 99" "$work/err.txt" || fail "no clear error for a pass that does not exist: $(cat "$work/err.txt")"
+# One missing pass among existing ones is refused too, by name (not silently left out).
+"$VCRF" plot --toolpath "$work/saddle.csv" --surface saddle --passes 0,20 --no-map --out-dir "$work/p4" --quiet \
+  2> "$work/err.txt" && fail "plot of passes 0,20 succeeded: pass 20 does not exist"
+grep -q "no pass 20" "$work/err.txt" || fail "pass 20 not named: $(cat "$work/err.txt")"
 VCRF_PYTHON=/nonexistent/python "$VCRF" plot --toolpath "$work/saddle.csv" --out-dir "$work/p3" --no-map 2> "$work/err.txt" \
   && fail "plot without python succeeded"
 grep -q "matplotlib" "$work/err.txt" || fail "no clear error when python/matplotlib is missing"
@@ -36,6 +40,12 @@ for name in surface axes contacts tools height_map; do
   body=$(awk 'f{n++} /^end_header$/{f=1} END{print n}' "$ply")
   [ "$body" -eq $((vertices + cells)) ] || fail "$name.ply body has $body lines, header says $((vertices + cells))"
 done
+
+# The height map's PLY is coloured: many distinct colours, not every vertex white.
+colours=$(awk -v n="$(awk '/^element vertex /{print $3}' "$work/exp/height_map.ply")" \
+  'f && k < n {c[$(NF-2) " " $(NF-1) " " $NF] = 1; k++} /^end_header$/{f=1} END{print length(c)}' "$work/exp/height_map.ply")
+[ "$colours" -gt 50 ] || fail "height_map.ply has $colours distinct vertex colours"
+echo "height_map.ply: $colours distinct colours"
 
 for surface in convex concave saddle; do
   "$VCRF" plan --surface "$surface" --out "$work/$surface.csv" --quiet
