@@ -62,3 +62,15 @@ add_test(NAME cli_sweep
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh)
 add_test(NAME cli_file_errors
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_errors.sh)
+add_test(NAME cli_compare
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh)
+# Every vcrf command shown in README.md, docs/*.md and meshes/README.md runs (tests/cli/docs_commands.py
+# says which are run, which are synopses, and the markers that mark a command as failing or skipped).
+add_test(NAME docs_commands
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/docs_commands.py --vcrf $<TARGET_FILE:vcrf> --repo ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_commands PROPERTIES TIMEOUT 1200)
+add_test(NAME cli_smooth_tolerance
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> MESHES=${PROJECT_SOURCE_DIR}/meshes
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/smooth_tolerance.sh)
+add_test(NAME cli_messages
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> MESHES=${PROJECT_SOURCE_DIR}/meshes bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/messages.sh)
