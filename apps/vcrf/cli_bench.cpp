@@ -191,19 +191,34 @@ void print_header() {
               "grid tilt", "ratio", "peak MB");
 }
 
+/// One column of a row: `key` of `o` times `scale` in `format`, right-aligned in `width`; "-" where the
+/// workload did not measure it (big workloads skip the one-thread run, some have no baseline).
+std::string cell(const nlohmann::json& o, const char* key, double scale, int width, const char* format) {
+  char number[32] = "-";
+  if (o.contains(key) && o[key].is_number()) {
+    const double v = o[key].get<double>() * scale;
+    if (std::isfinite(v)) std::snprintf(number, sizeof number, format, v);
+  }
+  char out[48];
+  std::snprintf(out, sizeof out, " %*s", width, number);
+  return out;
+}
+
 void print_row(const nlohmann::json& j) {
-  const auto num = [&](const nlohmann::json& o, const char* key, double scale) {
-    return o.contains(key) ? o[key].get<double>() * scale : NAN;
-  };
   const nlohmann::json none = nlohmann::json::object();
   const nlohmann::json& b = j.contains("baseline") ? j["baseline"] : none;
-  std::printf("%-22s %7d %9.4f %9.4f %5d %6.2f %8.0f %8.0f %9.2e %9.2e | %9.3f %9.2e %9.2e %7.1f %7.0f\n",
-              j["name"].get<std::string>().c_str(), j["cut_positions"].get<int>(),
-              num(j, "seconds_per_position_1_thread", 1e3), num(j, "seconds_per_position", 1e3),
-              j["threads"].get<int>(), num(j, "speedup_1_to_threads", 1), num(j, "samples_per_position", 1),
-              num(j, "evaluations_per_position", 1), num(j, "max_drop_error_mm", 1), num(j, "max_tilt_error_deg", 1),
-              num(b, "seconds_per_position", 1e3), num(b, "max_drop_error_mm", 1), num(b, "max_tilt_error_deg", 1),
-              num(b, "ratio", 1), num(j, "peak_rss_mb", 1));
+  std::string row;
+  char head[64];
+  std::snprintf(head, sizeof head, "%-22s %7d", j["name"].get<std::string>().c_str(), j["cut_positions"].get<int>());
+  row += head;
+  row += cell(j, "seconds_per_position_1_thread", 1e3, 9, "%.4f") + cell(j, "seconds_per_position", 1e3, 9, "%.4f");
+  row += cell(j, "threads", 1, 5, "%.0f") + cell(j, "speedup_1_to_threads", 1, 6, "%.2f");
+  row += cell(j, "samples_per_position", 1, 8, "%.0f") + cell(j, "evaluations_per_position", 1, 8, "%.0f");
+  row += cell(j, "max_drop_error_mm", 1, 9, "%.2e") + cell(j, "max_tilt_error_deg", 1, 9, "%.2e") + " |";
+  row += cell(b, "seconds_per_position", 1e3, 9, "%.3f") + cell(b, "max_drop_error_mm", 1, 9, "%.2e");
+  row += cell(b, "max_tilt_error_deg", 1, 9, "%.2e") + cell(b, "ratio", 1, 7, "%.1f");
+  row += cell(j, "peak_rss_mb", 1, 7, "%.0f");
+  std::printf("%s\n", row.c_str());
   std::fflush(stdout);
 }
 
@@ -280,7 +295,8 @@ int run_bench(const std::vector<std::string>& args) {
   out["repeats"] = s.repeats;
   out["workloads"] = nlohmann::json::array();
   std::printf("vcrf bench: medians of %d runs; times per cut-or-lift position; errors against a reference with 4x "
-              "denser samples and 1000x tighter tolerances\n\n", s.repeats);
+              "denser samples and 1000x tighter tolerances; '-': not measured (big workloads are timed on all threads only, "
+              "the grid columns only where the full-grid baseline runs)\n\n", s.repeats);
   print_header();
   for (const Workload& w : workloads) {
     out["workloads"].push_back(run_workload(w, s));

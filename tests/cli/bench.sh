@@ -24,6 +24,12 @@ assert b["strategy"] == "full-grid" and b["max_drop_error_mm"] < 1e-4, b
 assert b["seconds_per_position"] > 0 and w["seconds_per_position_1_thread"] > 0
 print("bench JSON: ok")
 PY
+# A workload without the baseline shows '-' in the columns it did not measure, never nan.
+"$VCRF" bench --scaling --quick --workloads scale-mesh-968 --repeats 1 --quiet > "$work/scaling.txt"
+cat "$work/scaling.txt"
+row=$(grep '^scale-mesh-968' "$work/scaling.txt") || fail "no row for scale-mesh-968"
+if grep -qi nan <<< "$row"; then fail "nan in a bench row: $row"; fi
+grep -q ' - ' <<< "$row" || fail "the unmeasured baseline columns are not marked '-': $row"
 if "$VCRF" bench --workloads no-such-workload --json "$work/bad.json" 2> "$work/err.txt"; then fail "unknown workload accepted"; fi
 grep "unknown workload" "$work/err.txt" > /dev/null || fail "unknown workload: no message"
 [ ! -e "$work/bad.json" ] || fail "a refused bench left a JSON file"
