@@ -42,5 +42,16 @@ rc=$?
 "$VCRF" verify --toolpath "$work/path.csv" --simulate --grid 2 > "$work/sim.txt" || fail "verify --simulate"
 if grep -q "at least 0.000000" "$work/sim.txt"; then fail "at least 0.000000 mm"; else ok "no 0.000000 clearance"; fi
 
+# The default footprint of a mesh is its XY bounds: passes at x = 0 and 3 on the 3 mm sphere (the
+# vertical lines at its rim miss it, so the samples alone would give 1 and 2), and a warning that the
+# 25.4 mm tool is larger than the part.
+if [ -n "${MESHES:-}" ]; then
+  sphere="$MESHES/third-party/sphereWithHole.stl"
+  "$VCRF" plan --surface "$sphere" --side-step 1 --out "$work/sphere.csv" > /dev/null 2> "$work/sphere.err" || fail "plan sphere"
+  xs=$(awk -F, 'NR > 1 && $3 == "cut" {print $4}' "$work/sphere.csv" | sort -un | tr '\n' ' ')
+  [ "$xs" = "0 1 2 3 " ] && ok "sphere footprint passes at x = $xs" || fail "sphere footprint passes at x = $xs, expected 0 1 2 3"
+  grep -q "larger than the part" "$work/sphere.err" && ok "sphere: tool larger than the part" || fail "no tool-size warning"
+fi
+
 if [ $failures -ne 0 ]; then echo "$failures message checks failed"; exit 1; fi
 echo "messages: all checks passed"
