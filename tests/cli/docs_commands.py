@@ -49,8 +49,8 @@ import tempfile
 import time
 
 # Extra arguments that keep a documented command short, by subcommand: option -> value (None for a
-# flag, or a function of the command's words). Appended only when the command does not give the
-# option itself.
+# flag, or a function of the command's words). Appended when the command does not give the option;
+# an option listed in FORCED_ARGS replaces the command's own value.
 EXTRA_ARGS = {
     # The full bench takes tens of minutes (a 1M-triangle mesh, 100,000 positions) and even --quick
     # takes minutes on 2 busy cores: one repeat of one quick workload still runs every code path of
@@ -58,6 +58,7 @@ EXTRA_ARGS = {
     "bench": {"--quick": None, "--repeats": "1",
               "--workloads": lambda words: "scale-mesh-968" if "--scaling" in words else "paper-convex-torus"},
 }
+FORCED_ARGS = {"bench": {"--repeats"}}
 
 MARKER = re.compile(r"<!--\s*docs-check:\s*(skip|expect-exit|file)\b\s*(.*?)\s*-->")
 LINE_MARKER = re.compile(r"#\s*docs-check:\s*(skip|expect-exit)\b\s*(.*)$")
@@ -144,8 +145,12 @@ def with_extra_args(command):
     sub = words[1] if len(words) > 1 else ""
     extra = []
     for option, value in EXTRA_ARGS.get(sub, {}).items():
-        if not any(w == option or w.startswith(option + "=") for w in words):
-            extra += [option] if value is None else [option, value(words) if callable(value) else value]
+        text = value(words) if callable(value) else value
+        given = any(w == option or w.startswith(option + "=") for w in words)
+        if given and option in FORCED_ARGS.get(sub, set()) and text is not None:
+            command = re.sub(re.escape(option) + r"(=|\s+)\S+", option + " " + text, command)
+        elif not given:
+            extra += [option] if text is None else [option, text]
     if not extra:
         return command
     return re.sub(r"^vcrf\s+" + re.escape(sub), "vcrf " + sub + " " + " ".join(extra), command, count=1)
