@@ -40,7 +40,7 @@ int run_post(const std::vector<std::string>& args) {
     format = format_from_extension(out);
     if (!is_post_format(format))
       throw InputError("cannot tell the format from --out '" + out +
-                       "': give --format apt or gcode, or an extension .apt/.cl/.cls or .nc/.ngc/.gcode");
+                       "': it must be apt or gcode, given by --format or by an extension .apt/.cl/.cls or .nc/.ngc/.gcode");
   }
   if (!is_post_format(format)) throw InputError("--format must be apt or gcode, not '" + format + "'");
   prepare_post(vm, format, post_args);
