@@ -22,17 +22,20 @@ add_executable(vcrf_tests
   io/surface_io_test.cpp
   verifier_test.cpp
   mesh_verifier_test.cpp
+  verify/motion_test.cpp
   post/machine_test.cpp
   post/kinematics_test.cpp
   post/gcode_test.cpp
   post/apt_test.cpp
   post/paper_run_round_trip_test.cpp
+  post/motion_replay_test.cpp
   simulate/tool_lower_sheet_test.cpp
   simulate/simulate_test.cpp
   io/viewer_export_test.cpp
   sweep/sweep_grid_test.cpp
   sweep/sweep_shard_test.cpp
-  sweep/sweep_merge_test.cpp)
+  sweep/sweep_merge_test.cpp
+  motion/plan_motion_test.cpp)
 target_include_directories(vcrf_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 # Only the tests that read files of the repository see its path (the other objects stay the same in
 # every checkout, so a compiler cache shares them).
@@ -47,10 +50,14 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
 add_test(NAME cli_mesh_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_end_to_end.sh)
+add_test(NAME cli_verify_motion
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_motion.sh)
 add_test(NAME cli_bad_mesh
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mesh.sh)
 add_test(NAME cli_bad_input
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh)
+add_test(NAME cli_motion
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/motion.sh)
 add_test(NAME cli_post
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> MACHINES=${PROJECT_SOURCE_DIR}/docs/machines
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/post.sh)

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "verify/motion.h"
 #include "verify/penetration.h"
 #include "verify/report_building.h"
 #include "vcrf/error.h"
@@ -27,6 +28,11 @@ constexpr int kMaxSearchEvaluations = 20000;    // safety stop of one pattern se
 constexpr long long kMaxSamples = 40'000'000;   // refuse sample grids larger than this
 constexpr int kMaxBucketsPerSide = 2048;
 constexpr int kListedFailures = 8;              // failing positions listed by the report
+// The motion's poses, many more than the positions: fewer, shorter searches (a step of 1e-7 in (u, v)
+// is far below a micrometre on any sensible patch; depth is flat at a maximum).
+constexpr int kMotionRefinedMaxima = 2;
+constexpr double kMotionParamStep = 1e-7;
+constexpr double kShellSlackMm = 0.5;           // motion: samples re-sorted when the cutter moved this far
 
 // ---------------------------------------------------------------------------------------------- input
 
@@ -119,6 +125,7 @@ class SampleGrid {
     return Vec2(static_cast<double>(s.a) / steps_u_, static_cast<double>(s.b) / steps_v_);
   }
   [[nodiscard]] Vec2 parameter_step() const { return Vec2(1.0 / steps_u_, 1.0 / steps_v_); }
+  [[nodiscard]] double highest_sample_z() const { return highest_sample_z_; }
 
   /// Calls visit(sample) for every sample whose horizontal distance to `xy` is at most `radius`.
   template <class Visit>
@@ -169,6 +176,7 @@ class SampleGrid {
   void bucket(std::vector<Sample> grid, double bucket_size) {
     Box3 box;
     for (const Sample& s : grid) box.extend(s.p);
+    highest_sample_z_ = box.max.z();
     origin_ = Vec2(box.min.x(), box.min.y());
     const double width = box.max.x() - box.min.x(), depth = box.max.y() - box.min.y();
     size_ = std::max({bucket_size, width / kMaxBucketsPerSide, depth / kMaxBucketsPerSide, 1e-9});
@@ -195,6 +203,7 @@ class SampleGrid {
   }
 
   int steps_u_ = 1, steps_v_ = 1;
+  double highest_sample_z_ = 0;
   Vec2 origin_{0, 0};
   double size_ = 1;
   int columns_ = 1, rows_ = 1;
@@ -251,7 +260,8 @@ struct SearchStarts {
 
 /// Up to kRefinedMaxima samples, deepest first, each more than kMaximaSeparation grid steps (in u or
 /// v) from those already chosen.
-SearchStarts separated_deepest(const std::vector<DepthAtSample>& depths, const std::vector<Sample>& samples) {
+SearchStarts separated_deepest(const std::vector<DepthAtSample>& depths, const std::vector<Sample>& samples,
+                               int at_most = kRefinedMaxima) {
   SearchStarts chosen;
   auto near_chosen = [&](const Sample& s) {
     for (int c = 0; c < chosen.count; ++c) {
@@ -260,7 +270,7 @@ SearchStarts separated_deepest(const std::vector<DepthAtSample>& depths, const s
     }
     return false;
   };
-  while (chosen.count < kRefinedMaxima) {
+  while (chosen.count < at_most) {
     const DepthAtSample* best = nullptr;
     for (const DepthAtSample& d : depths)
       if ((best == nullptr || d.depth > best->depth) && !near_chosen(samples[d.sample])) best = &d;
@@ -289,36 +299,105 @@ class PositionVerifier {
     out.pass = pos.pass;
     out.index = pos.index;
     const Vec3 centre = pos.tip + cutter_.ri * pos.axis;
-    find_deepest_point(centre, pos.axis, out);
+    const verify::PoseDepth deepest = find_deepest_point(centre, pos.axis);
+    out.max_penetration_mm = deepest.depth;
+    out.worst_point = deepest.point;
     if (pos.p1) measure_contact(*pos.p1, centre, pos.axis, out.p1_surface_mm, out.p1_tool_mm);
     if (pos.p2) measure_contact(*pos.p2, centre, pos.axis, out.p2_surface_mm, out.p2_tool_mm);
     verify::settle_verdict(pos, options_, out);
     return out;
   }
 
+  /// The deepest surface point inside the cutter at a pose of the motion: the same search as for a
+  /// position, over the samples that can matter (MotionShell).
+  verify::PoseDepth depth_of_pose(const Vec3& tip, const Vec3& axis) {
+    const Vec3 centre = tip + cutter_.ri * axis;
+    const double reach = verify::cutter_reach(cutter_);
+    const std::vector<Sample>& samples = grid_.samples();
+    double moved = shell_.movement_from_base(tip, axis, verify::core_radius(cutter_));
+    if (!(moved <= kShellSlackMm)) {
+      rebuild_shell(tip, axis, centre);
+      moved = 0;
+    }
+    // A sample's depth grew by at most `moved` since the shell was built; those that cannot come within
+    // the sample spacing of the deepest so far are not measured (nor could they start a search that
+    // ends deeper: every surface point lies within the spacing of a sample, depth is 1-Lipschitz).
+    depths_.clear();
+    double deepest = -kInf;
+    const double margin = options_.sample_spacing_mm;
+    for (const DepthAtSample& old : shell_.samples) {
+      if (old.depth + moved < deepest - margin) break;
+      const Sample& sm = samples[old.sample];
+      const double dx = sm.p.x() - centre.x(), dy = sm.p.y() - centre.y();
+      if (dx * dx + dy * dy > reach * reach) continue;
+      const double depth = verify::penetration_depth(cutter_, centre, axis, sm.p);
+      deepest = std::max(deepest, depth);
+      depths_.push_back(DepthAtSample{depth, old.sample});
+    }
+    return refine_deepest(centre, axis, kMotionRefinedMaxima, kMotionParamStep);
+  }
+
  private:
+  /// The samples within reach + kShellSlackMm of a base pose that could become the deepest or start a
+  /// search while no cutter point moves more than kShellSlackMm from it, deepest first. A pose that
+  /// moved by m: depths change by at most m, and the deepest by at least -m, so a sample more than
+  /// 2 slack + spacing below the base's deepest can never count.
+  struct MotionShell {
+    bool valid = false;
+    Vec3 tip{0, 0, 0}, axis{0, 0, 1};
+    std::vector<DepthAtSample> samples;
+    [[nodiscard]] double movement_from_base(const Vec3& t, const Vec3& a, double core_radius) const {
+      if (!valid) return kInf;
+      return (t - tip).norm() + core_radius * std::atan2(axis.cross(a).norm(), axis.dot(a));
+    }
+  };
+
+  void rebuild_shell(const Vec3& tip, const Vec3& axis, const Vec3& centre) {
+    shell_.valid = true;
+    shell_.tip = tip;
+    shell_.axis = axis;
+    shell_.samples.clear();
+    const std::vector<Sample>& samples = grid_.samples();
+    double deepest = -kInf;
+    grid_.for_each_within(Vec2(centre.x(), centre.y()), verify::cutter_reach(cutter_) + kShellSlackMm,
+                          [&](const Sample& s) {
+                            const double depth = verify::penetration_depth(cutter_, centre, axis, s.p);
+                            deepest = std::max(deepest, depth);
+                            shell_.samples.push_back(DepthAtSample{depth, static_cast<int>(&s - samples.data())});
+                          });
+    const double keep = deepest - 2 * kShellSlackMm - options_.sample_spacing_mm;
+    std::erase_if(shell_.samples, [&](const DepthAtSample& d) { return d.depth < keep; });
+    std::sort(shell_.samples.begin(), shell_.samples.end(),
+              [](const DepthAtSample& a, const DepthAtSample& b) { return a.depth > b.depth; });
+  }
+
   /// Depth of the samples within reach (every point of the cutter lies within Ro + Ri of C, so within
   /// that horizontal distance), then a pattern search from the deepest few.
-  void find_deepest_point(const Vec3& centre, const Vec3& axis, PositionCheck& out) {
+  verify::PoseDepth find_deepest_point(const Vec3& centre, const Vec3& axis) {
     depths_.clear();
     const std::vector<Sample>& samples = grid_.samples();
     grid_.for_each_within(Vec2(centre.x(), centre.y()), verify::cutter_reach(cutter_), [&](const Sample& s) {
       depths_.push_back(DepthAtSample{verify::penetration_depth(cutter_, centre, axis, s.p),
                                       static_cast<int>(&s - samples.data())});
     });
-    if (depths_.empty()) return;  // no surface in reach: max_penetration_mm stays -infinity
+    return refine_deepest(centre, axis, kRefinedMaxima, kDepthParamStep);
+  }
+
+  /// A pattern search on the patch to `final_step` from the deepest few (`starts`) samples of depths_.
+  verify::PoseDepth refine_deepest(const Vec3& centre, const Vec3& axis, int starts_at_most, double final_step) {
+    verify::PoseDepth out;
+    const std::vector<Sample>& samples = grid_.samples();
+    if (depths_.empty()) return out;  // no surface in reach: the depth stays -infinity
     auto depth_at = [&](const Vec2& uv) {
       return verify::penetration_depth(cutter_, centre, axis, evaluator_.point(uv.x(), uv.y()));
     };
-    const SearchStarts starts = separated_deepest(depths_, samples);
+    const SearchStarts starts = separated_deepest(depths_, samples, starts_at_most);
     for (int c = 0; c < starts.count; ++c) {
       const Vec2 start = grid_.parameter(samples[starts.sample[c]]);
-      const SearchResult r = maximise_on_unit_square(depth_at, start, grid_.parameter_step(), kDepthParamStep);
-      if (r.value > out.max_penetration_mm) {
-        out.max_penetration_mm = r.value;
-        out.worst_point = evaluator_.point(r.uv.x(), r.uv.y());
-      }
+      const SearchResult r = maximise_on_unit_square(depth_at, start, grid_.parameter_step(), final_step);
+      if (r.value > out.depth) out = verify::PoseDepth{r.value, evaluator_.point(r.uv.x(), r.uv.y())};
     }
+    return out;
   }
 
   void measure_contact(const Vec3& p, const Vec3& centre, const Vec3& axis, double& to_surface, double& to_tool) {
@@ -352,7 +431,18 @@ class PositionVerifier {
   SampleGrid grid_;
   PatchEvaluator evaluator_;
   std::vector<DepthAtSample> depths_;  // reused for every position
+  MotionShell shell_;                  // for the poses of the motion
 };
+
+/// No point of the patch is higher than this: it lies in the convex hull of its control net, and every
+/// point is within the sample spacing of a sample (half a grid cell in u and in v from one, each
+/// worth at most half the spacing: the grid steps are bounded through the net, SampleGrid).
+double part_top_z(const BezierPatch& patch, const SampleGrid& grid, double spacing) {
+  double net_top = -kInf;
+  for (int i = 0; i <= patch.degree_u(); ++i)
+    for (int j = 0; j <= patch.degree_v(); ++j) net_top = std::max(net_top, patch.control_point(i, j).z());
+  return std::min(net_top, grid.highest_sample_z() + spacing);
+}
 
 // ----------------------------------------------------------------------------------- the report
 
@@ -400,6 +490,56 @@ void list_failures(std::ostringstream& out, const VerifyReport& report, bool gou
   if (total > kListedFailures) out << "    ... and " << total - kListedFailures << " more\n";
 }
 
+/// 1520 -> "1,520".
+std::string with_thousands(long long n) {
+  std::string digits = std::to_string(n < 0 ? -n : n), out;
+  for (size_t k = 0; k < digits.size(); ++k) {
+    if (k > 0 && (digits.size() - k) % 3 == 0) out += ',';
+    out += digits[k];
+  }
+  return n < 0 ? "-" + out : out;
+}
+
+/// "pass 3 index 17 and index 18 (rows 120 and 121)", or "pass 3 index 40 and pass 4 index 0 (...)".
+std::string name_move(const MoveCheck& m) {
+  std::string s = "pass " + std::to_string(m.from_pass) + " index " + std::to_string(m.from_index) + " and ";
+  if (m.to_pass != m.from_pass) s += "pass " + std::to_string(m.to_pass) + " ";
+  return s + "index " + std::to_string(m.to_index) + " (rows " + std::to_string(m.from) + " and " +
+         std::to_string(m.to) + ")";
+}
+
+std::string depth_along(const MoveCheck& m) {
+  char s_text[32];
+  std::snprintf(s_text, sizeof s_text, "%.4g", m.s);
+  return mm(m.max_penetration_mm) + " between " + name_move(m) + " at s = " + s_text + ", at " +
+         verify::describe(m.worst_point);
+}
+
+void describe_motion(std::ostringstream& out, const VerifyReport& report) {
+  if (!report.motion_checked) {
+    out << "  motion: not checked (positions only)\n";
+    return;
+  }
+  out << "  motion: " << with_thousands(report.moves_checked) << " moves checked, "
+      << with_thousands(report.moves_gouging) << " gouge; worst ";
+  if (report.worst_move < 0)
+    out << "none (no surface in reach of any move)\n";
+  else
+    out << depth_along(report.moves[report.worst_move]) << "\n";
+  out << "    (" << with_thousands(report.motion_poses) << " poses measured, sub-steps moving the cutter at most "
+      << mm(report.largest_sub_step_mm) << ")\n";
+  if (report.moves_gouging == 0) return;
+  out << "  first gouging moves:\n";
+  int listed = 0;
+  for (const MoveCheck& m : report.moves) {
+    if (!m.gouge) continue;
+    if (listed++ == kListedFailures) break;
+    out << "    depth " << depth_along(m) << "\n";
+  }
+  if (report.moves_gouging > kListedFailures)
+    out << "    ... and " << report.moves_gouging - kListedFailures << " more\n";
+}
+
 }  // namespace
 
 VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
@@ -409,8 +549,10 @@ VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, con
   VerifyReport report;
   report.grid_u = verifier.grid().steps_u() + 1;
   report.grid_v = verifier.grid().steps_v() + 1;
-  verify::check_cut_positions(
-      path, [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); }, report, options.progress);
+  verify::check_toolpath(
+      path, cutter, options, part_top_z(patch, verifier.grid(), options.sample_spacing_mm),
+      [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); },
+      [&](const Vec3& tip, const Vec3& axis) { return verifier.depth_of_pose(tip, axis); }, report);
   return report;
 }
 
@@ -421,6 +563,9 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
       << (report.grid_v == 0 ? ", mesh of " + std::to_string(report.grid_u) + " triangles"
                              : ", grid " + std::to_string(report.grid_u) + " x " + std::to_string(report.grid_v))
       << ")\n";
+  if (report.nothing_to_check)
+    out << "  nothing to check: the toolpath has no cut row (" << report.positions
+        << " rows, all lifts or links): not passed\n";
   out << "  positions " << report.positions << " (cut " << report.cut_positions << ", lift "
       << report.positions - report.cut_positions << "), checked " << report.checked << " with surface in reach, "
       << report.with_p1 << " with p1, " << report.with_p2 << " with p2\n";
@@ -436,6 +581,7 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
   else
     out << mm(report.worst_contact_error_mm) << " at " << name_position(report, report.worst_contact_position)
         << "\n";
+  describe_motion(out, report);
   list_failures(out, report, true);
   list_failures(out, report, false);
   return out.str();

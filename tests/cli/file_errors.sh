@@ -44,6 +44,7 @@ check_kind "toolpath"     "$work/none.csv"  "$work/dir.csv"  "$work/locked.json"
 check_kind "machine file" "$work/none.json" "$work/dir.json" "$work/locked.json" \
   post --toolpath "$work/path.csv" --format gcode --out "$work/out.nc" --machine
 check_kind "grid file"    "$work/none.json" "$work/dir.json" "$work/locked.json" sweep --out "$work/out.csv" --grid
+check_kind "boundary file" "$work/none.txt" "$work/dir.csv" "$work/locked.json" plan --out "$work/out.csv" --boundary-file
 check_kind "sweep CSV"    "$work/none.csv"  "$work/dir.csv"  "$work/locked.json" sweep merge --out "$work/out.csv"
 # The messages name the kind of file, too.
 expect "machine file named" "cannot read machine file" post --toolpath "$work/path.csv" --format gcode \
