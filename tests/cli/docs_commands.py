@@ -7,7 +7,8 @@ break silently.
 What is run. In README.md, docs/*.md and meshes/README.md, every line of a fenced code block
 (``` ... ```) whose command starts with `vcrf` or
 `build/apps/vcrf` (after an optional `$ ` prompt; lines ending in a backslash are joined to the next).
-In a line of commands joined by `&&` or `;`, only the vcrf ones run (the README's
+A line like `vcrf post: 1636 blocks written` (a word ending in a colon) is the program's output shown
+in a block, not a command. In a line of commands joined by `&&` or `;` (outside quotes), only the vcrf ones run (the README's
 `bash scripts/install-deps.sh && bash scripts/build.sh && build/apps/vcrf plan ...` runs the plan).
 Documents are taken in order (README.md, docs/*.md by name, meshes/README.md) and the commands in document
 order, all in one temporary directory, so a toolpath written by one command is read by the next.
@@ -63,6 +64,7 @@ FORCED_ARGS = {"bench": {"--repeats"}}
 MARKER = re.compile(r"<!--\s*docs-check:\s*(skip|expect-exit|file)\b\s*(.*?)\s*-->")
 LINE_MARKER = re.compile(r"#\s*docs-check:\s*(skip|expect-exit)\b\s*(.*)$")
 VCRF_START = re.compile(r"^(?:build/apps/)?vcrf(?:\s|$)")
+PROGRAM_OUTPUT = re.compile(r"^(?:build/apps/)?vcrf(?:\s+\S+)?:(?:\s|$)")  # "vcrf post: 1636 blocks ..."
 
 
 def placeholder(command):
@@ -114,6 +116,25 @@ def code_blocks(path):
     return blocks
 
 
+def split_commands(text):
+    """`text` split at `&&` and `;` outside quotes, each part stripped."""
+    parts, current, quote, k = [], "", None, 0
+    while k < len(text):
+        c = text[k]
+        if quote:
+            quote = None if c == quote else quote
+        elif c in "'\"":
+            quote = c
+        elif c == ";" or text.startswith("&&", k):
+            parts.append(current.strip())
+            current, k = "", k + (2 if c == "&" else 1)
+            continue
+        current += c
+        k += 1
+    parts.append(current.strip())
+    return [p for p in parts if p]
+
+
 def commands_of(lines, first):
     """(line number, command) of each vcrf command in a block's lines."""
     out, joined, at = [], "", None
@@ -131,8 +152,9 @@ def commands_of(lines, first):
         marker = LINE_MARKER.search(text)
         line_marker = (marker.group(1), marker.group(2).strip()) if marker else None
         # Split at && and ; outside quotes; keep the vcrf commands (with their pipes and redirections).
-        for segment in re.split(r"\s*(?:&&|;)\s*", text):
-            if VCRF_START.match(segment):
+        # A line such as "vcrf post: 1636 blocks written" is the program's output, not a command.
+        for segment in split_commands(text):
+            if VCRF_START.match(segment) and not PROGRAM_OUTPUT.match(segment):
                 out.append((number, segment, line_marker))
     return out
 
