@@ -22,12 +22,12 @@ void add_post_options(po::options_description& desc, PostArgs& args) {
   po::options_description post("APT and G-code output (--format apt|gcode)");
   post.add_options()
       ("machine", po::value(&args.machine_file), "machine file for --format gcode (docs/post-processing.md)")
-      ("feed", po::value<double>(&args.apt.cut_feed_mm_per_min)->default_value(args.apt.cut_feed_mm_per_min),
+      ("feed", decimal_value(&args.apt.cut_feed_mm_per_min),
        "APT: cutting feed, mm/min (G-code takes its feeds from the machine file)")
       ("plunge-feed", po::value<double>(), "APT: feed into the first cut of a segment, mm/min (default: --feed; G-code: the machine file's feeds.plunge_mm_per_min)")
-      ("linearisation-tolerance", po::value<double>(&args.gcode.linearisation_tolerance_mm)->default_value(args.gcode.linearisation_tolerance_mm),
+      ("linearisation-tolerance", decimal_value(&args.gcode.linearisation_tolerance_mm),
        "G-code: how far (mm) the machine's joint-linear interpolation of a cut block may take the tip from the planned motion; blocks are subdivided until it holds")
-      ("axis-tolerance", po::value<double>(&args.gcode.axis_tolerance_deg)->default_value(args.gcode.axis_tolerance_deg),
+      ("axis-tolerance", decimal_value(&args.gcode.axis_tolerance_deg),
        "G-code: the same for the tool axis, degrees")
       ("rtcp", po::bool_switch(&args.gcode.rtcp), "G-code: tool centre point control (G43.4 H1): X Y Z are the tip in the part frame")
       ("inverse-time", po::bool_switch(&args.gcode.inverse_time), "G-code: inverse-time feed (G93) on the feed blocks, G94 for the rapids")

@@ -36,7 +36,7 @@ check_kind() {
   if [ $can_lock = 1 ] && [ -n "$locked" ]; then expect "$kind: unreadable" "permission denied" "$@" "$locked"; fi
 }
 
-"$VCRF" plan --quiet --x-start 0 --x-end 0 --y-start 0 --y-end 4 --out "$work/path.csv" || { echo "FAIL: plan"; exit 1; }
+"$VCRF" plan --quiet --positions-only --x-start 0 --x-end 0 --y-start 0 --y-end 4 --out "$work/path.csv" || { echo "FAIL: plan"; exit 1; }
 
 check_kind "surface"      "$work/none.json" "$work/dir.json" "$work/locked.json" plan --out "$work/out.csv" --surface
 check_kind "mesh"         "$work/none.stl"  "$work/dir.stl"  "$work/locked.stl"  plan --out "$work/out.csv" --surface

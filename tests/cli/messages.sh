@@ -10,7 +10,7 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 ok() { echo "ok   $*"; }
 
 # --help shows defaults as a user would type them: 0.2, not 0.20000000000000001.
-for cmd in plan verify sweep compare plot export; do
+for cmd in plan verify sweep compare plot export post bench; do
   "$VCRF" $cmd --help > "$work/help.txt" || fail "$cmd --help"
   if grep -E '\(=[-0-9.]*[0-9]{12,}' "$work/help.txt"; then fail "$cmd --help shows a binary expansion"; fi
 done
@@ -28,7 +28,7 @@ else
 fi
 
 # post --out with an extension it cannot tell: says so, does not talk about csv.
-"$VCRF" plan --quiet --x-end 0 --out "$work/path.csv"
+"$VCRF" plan --quiet --positions-only --x-end 0 --out "$work/path.csv"
 "$VCRF" post --toolpath "$work/path.csv" --out "$work/x.txt" 2> "$work/err.txt"
 rc=$?
 { [ $rc -eq 2 ] && grep -q "cannot tell the format from --out" "$work/err.txt" && ! grep -q csv "$work/err.txt"; } \
@@ -36,18 +36,18 @@ rc=$?
 
 # verify -q: what its help says it prints.
 "$VCRF" verify --help | grep -q "print only PASS or FAIL" || fail "verify --help on -q"
-[ "$("$VCRF" verify --toolpath "$work/path.csv" -q)" = PASS ] && ok "verify -q prints PASS" || fail "verify -q"
+[ "$("$VCRF" verify --toolpath "$work/path.csv" --positions-only -q)" = PASS ] && ok "verify -q prints PASS" || fail "verify -q"
 
 # Simulation: a clearance is written with significant digits, never as 0.000000.
-"$VCRF" verify --toolpath "$work/path.csv" --simulate --grid 2 > "$work/sim.txt" || fail "verify --simulate"
+"$VCRF" verify --toolpath "$work/path.csv" --positions-only --simulate --grid 2 > "$work/sim.txt" || fail "verify --simulate"
 if grep -q "at least 0.000000" "$work/sim.txt"; then fail "at least 0.000000 mm"; else ok "no 0.000000 clearance"; fi
 
-# The default footprint of a mesh is its XY bounds: passes at x = 0 and 3 on the 3 mm sphere (the
+# The default footprint of a mesh (--positions-only: the paper's scheme) is its XY bounds: passes at x = 0 and 3 on the 3 mm sphere (the
 # vertical lines at its rim miss it, so the samples alone would give 1 and 2), and a warning that the
 # 25.4 mm tool is larger than the part.
 if [ -n "${MESHES:-}" ]; then
   sphere="$MESHES/third-party/sphereWithHole.stl"
-  "$VCRF" plan --surface "$sphere" --side-step 1 --out "$work/sphere.csv" > /dev/null 2> "$work/sphere.err" || fail "plan sphere"
+  "$VCRF" plan --surface "$sphere" --positions-only --side-step 1 --out "$work/sphere.csv" > /dev/null 2> "$work/sphere.err" || fail "plan sphere"
   xs=$(awk -F, 'NR > 1 && $3 == "cut" {print $4}' "$work/sphere.csv" | sort -un | tr '\n' ' ')
   [ "$xs" = "0 1 2 3 " ] && ok "sphere footprint passes at x = $xs" || fail "sphere footprint passes at x = $xs, expected 0 1 2 3"
   grep -q "larger than the part" "$work/sphere.err" && ok "sphere: tool larger than the part" || fail "no tool-size warning"
