@@ -65,11 +65,11 @@ import json, sys
 net = [[[1.5 * i, 1.5 * j, 1 + (0.5 if i == j == 1 else 0)] for j in range(3)] for i in range(3)]
 json.dump({"type": "bezier", "control_points": net}, open(f"{sys.argv[1]}/tiny.json", "w"))
 PY
-"$VCRF" plan --surface "$work/tiny.json" --out "$work/tiny.csv" > /dev/null 2> "$work/tiny.err" || fail "plan of a tiny part"
+"$VCRF" plan --surface "$work/tiny.json" --positions-only --out "$work/tiny.csv" > /dev/null 2> "$work/tiny.err" || fail "plan of a tiny part"
 grep -q "larger than the part" "$work/tiny.err" || fail "no warning for a part smaller than the tool: $(cat "$work/tiny.err")"
 "$VCRF" compare --surface "$work/tiny.json" --with "$work/tiny.json" --quiet > /dev/null 2> "$work/tiny2.err" \
   || fail "compare of a tiny part"
 grep -q "larger than the part" "$work/tiny2.err" || fail "compare: no warning for a tiny part"
-"$VCRF" plan --surface "$work/dome.json" --out "$work/dome.csv" > /dev/null 2> "$work/dome.err" || fail "plan dome"
+"$VCRF" plan --surface "$work/dome.json" --positions-only --out "$work/dome.csv" > /dev/null 2> "$work/dome.err" || fail "plan dome"
 if grep -q "larger than the part" "$work/dome.err"; then fail "a 60 mm part warned about"; fi
 echo "compare: all checks passed"
