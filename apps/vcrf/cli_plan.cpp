@@ -16,6 +16,7 @@
 #include "vcrf/error.h"
 #include "vcrf/motion.h"
 #include "vcrf/planner.h"
+#include "vcrf/smoothed_mesh_surface.h"
 #include "vcrf/toolpath_io.h"
 
 namespace vcrf::cli {
@@ -152,9 +153,10 @@ int run_plan(const std::vector<std::string>& args) {
   const Part part = load_part(surface_spec, mesh_opt, vm.count("quiet") > 0);
   const std::unique_ptr<PartSurface> surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
   const bool positions_only = vm.count("positions-only") > 0;
-  const auto footprint = positions_only ? resolve_footprint(vm, plan_args, part.built_in, surface->bounds())
+  const auto footprint = positions_only ? resolve_footprint(vm, plan_args, part.built_in, part_bounds(part, *surface))
                                         : std::vector<FootprintPoint>{};
   const MotionOptions motion_options = positions_only ? MotionOptions{} : resolve_motion(vm, plan_args);
+  warn_if_tool_larger(part, part_bounds(part, *surface), cutter, vm.count("quiet") > 0);
 
   const auto t0 = std::chrono::steady_clock::now();
   const Planner planner(*surface, cutter, plan_args.options);
@@ -172,6 +174,11 @@ int run_plan(const std::vector<std::string>& args) {
   print_post_outcome(post_outcome, "vcrf plan", vm.count("quiet") > 0, std::cout, std::cerr);
   if (!vm.count("quiet")) print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out,
                                            positions_only ? nullptr : &motion);
+  if (!vm.count("quiet"))
+    if (const auto* smooth = dynamic_cast<const SmoothedMeshSurface*>(surface.get()))
+      std::printf("  mesh vs model  %.3g mm  (the mesh's largest deviation from its smooth model: contacts can stay off\n"
+                  "                 the tool by this much; vcrf verify --contact-tolerance auto accepts it)\n",
+                  smooth->max_deviation_from_mesh());
   return kExitOk;
 }
 

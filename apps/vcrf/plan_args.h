@@ -19,7 +19,7 @@ struct PlanArgs {
   std::string pass_direction = "y";
   std::string strategy = "refined";
   std::string mesh_model = "exact";
-  int threads = 0;  ///< 0: one per hardware thread
+  int threads = 0;  ///< 0: one per CPU this process may run on
   // The motion layer (vcrf plan without --positions-only).
   MotionOptions motion;
   std::string boundary;       ///< "x,y;x,y;..." or empty
