@@ -11,6 +11,8 @@ endif()
 option(VCRF_BUILD_TESTS "Build the vcrf tests" ON)
 option(VCRF_BUILD_BENCHMARKS "Build the ray-kernel micro-benchmarks (when Google Benchmark is found)" ON)
 option(VCRF_WARNINGS_AS_ERRORS "Treat warnings as errors (top-level builds only)" ON)
+option(VCRF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (any report aborts)" OFF)
+option(VCRF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(VCRF_TOP_LEVEL ON)
@@ -31,6 +33,16 @@ target_compile_options(vcrf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(VCRF_TOP_LEVEL AND VCRF_WARNINGS_AS_ERRORS)
   target_compile_options(vcrf_warnings INTERFACE -Werror)
+endif()
+
+if(VCRF_SANITIZE)
+  # Every report is fatal (-fno-sanitize-recover), so a test that triggers one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # GCC 12 at -O1 with the sanitizers' instrumentation reports a false -Wmaybe-uninitialized on the copy of
+  # an Eigen vector held in a std::optional (tests/io/toolpath_io_test.cpp); the Release build keeps the
+  # warning, this build is about the sanitizers' reports.
+  target_compile_options(vcrf_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endif()
 
 add_subdirectory(src)

@@ -32,7 +32,10 @@ add_executable(vcrf_tests
   io/viewer_export_test.cpp
   sweep/sweep_grid_test.cpp
   sweep/sweep_shard_test.cpp
-  sweep/sweep_merge_test.cpp)
+  sweep/sweep_merge_test.cpp
+  hostile/mesh_file_checks_test.cpp
+  hostile/hostile_input_test.cpp
+  hostile/interrupted_write_test.cpp)
 target_include_directories(vcrf_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 # Only the tests that read files of the repository see its path (the other objects stay the same in
 # every checkout, so a compiler cache shares them).
@@ -60,3 +63,5 @@ add_test(NAME cli_bench
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.sh)
 add_test(NAME cli_sweep
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh)
+add_test(NAME cli_hostile
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh)

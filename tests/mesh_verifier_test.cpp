@@ -39,7 +39,7 @@ ToolPosition cut_at(const Vec3& tip, const Vec3& axis = Vec3(0, 0, 1)) {
   return p;
 }
 
-Toolpath path_of(std::vector<ToolPosition> positions) { return Toolpath{std::move(positions)}; }
+Toolpath path_of(std::vector<ToolPosition> positions) { return Toolpath{std::move(positions), {}}; }
 
 // ------------------------------------------------------------------------------------------ meshes
 

@@ -161,7 +161,7 @@ ToolPosition cut_at(const Vec3& tip, const Vec3& axis = Vec3(0, 0, 1)) {
   return p;
 }
 
-Toolpath path_of(std::vector<ToolPosition> positions) { return Toolpath{std::move(positions)}; }
+Toolpath path_of(std::vector<ToolPosition> positions) { return Toolpath{std::move(positions), {}}; }
 
 /// max over (u, v) of the depth, by a 300 x 300 scan of the parameter box around (u0, v0) and then a
 /// 160 x 160 scan of +-2 coarse steps around the best, with the library's own patch evaluation.

@@ -12,10 +12,23 @@
 #include "vcrf/surface_io.h"
 
 namespace vcrf::cli {
+namespace {
+
+/// The largest Ro or Ri accepted on the command line, mm (a 20 m cutter).
+constexpr double kMaxCutterRadiusMm = 1e4;
+
+}  // namespace
 
 Cutter CutterArgs::cutter() const {
   Cutter c{cutter_kind_from_string(kind), ro, ri};
   c.validate();
+  // Radii of kilometres are a typing error; they would otherwise surface as "footprint entirely off the
+  // surface" or as overflowing sample counts.
+  if (ro > kMaxCutterRadiusMm || ri > kMaxCutterRadiusMm) {
+    std::ostringstream msg;
+    msg << "cutter radii above " << kMaxCutterRadiusMm << " mm are refused (Ro = " << ro << ", Ri = " << ri << ")";
+    throw InputError(msg.str());
+  }
   return c;
 }
 
@@ -72,7 +85,12 @@ std::string read_text_file(const std::string& file, const std::string& what) {
 
 bool parse_or_help(const std::vector<std::string>& args, const po::options_description& desc,
                    const std::string& usage, po::variables_map& vm) {
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  const po::parsed_options parsed = po::command_line_parser(args).options(desc).run();
+  // Without a positional description boost keeps a stray word as a nameless option and store() drops it
+  // silently: "vcrf plan --out a.csv b.csv" would plan to a.csv and say nothing of b.csv.
+  for (const std::string& word : po::collect_unrecognized(parsed.options, po::include_positional))
+    throw InputError("unexpected argument '" + word + "' (every value needs its option, e.g. --out FILE)");
+  po::store(parsed, vm);
   if (vm.count("help")) {
     std::cout << usage << "\n\n" << desc << "\n";
     return false;

@@ -2,8 +2,11 @@
 // as VTK and PLY files for ParaView and MeshLab.
 #include <filesystem>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "cli_common.h"
+#include "io/atomic_file.h"
 #include "commands.h"
 #include "progress_display.h"
 #include "vcrf/error.h"
@@ -66,18 +69,27 @@ int run_export(const std::vector<std::string>& args) {
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError("cannot create directory " + out_dir + ": " + ec.message());
 
-  write_viewer_files(surface_view(part.mesh ? *part.mesh : tessellate(*part.patch, cells, cells)), out_dir, "surface");
-  write_viewer_files(axes_view(path, axis_length), out_dir, "axes");
-  write_viewer_files(contacts_view(path), out_dir, "contacts");
-  if (glyph_every > 0) write_viewer_files(tool_glyphs_view(path, cutter, glyph_every), out_dir, "tools");
+  // Every view is made (and every check run) before any file is written, and the files are renamed into
+  // place together at the end: a refused or failed export leaves the directory as it was.
+  std::vector<std::pair<std::string, ViewerData>> views;
+  views.emplace_back("surface", surface_view(part.mesh ? *part.mesh : tessellate(*part.patch, cells, cells)));
+  views.emplace_back("axes", axes_view(path, axis_length));
+  views.emplace_back("contacts", contacts_view(path));
+  if (glyph_every > 0) views.emplace_back("tools", tool_glyphs_view(path, cutter, glyph_every));
   if (!vm.count("no-map")) {
     ProgressDisplay display("simulating", "rows", !quiet);
     const SimulateProgress progress = [&](std::size_t done, std::size_t total) { display.update(done, total); };
     const SimulationReport r = part.mesh ? simulate_machining(path, *part.mesh, cutter, sim, progress)
                                          : simulate_machining(path, *part.patch, cutter, sim, progress);
     display.finish();
-    write_viewer_files(height_map_view(r.map), out_dir, "height_map");
+    views.emplace_back("height_map", height_map_view(r.map));
   }
+  StagedFiles files;
+  for (const auto& [name, data] : views) {
+    files.add(std::filesystem::path(out_dir) / (name + ".vtk"), to_vtk(data, "vcrf " + name));
+    files.add(std::filesystem::path(out_dir) / (name + ".ply"), to_ply(data));
+  }
+  files.commit();
   if (!quiet) std::cout << "vcrf export: wrote surface, axes, contacts" << (glyph_every > 0 ? ", tools" : "")
                         << (vm.count("no-map") ? "" : ", height_map") << " (.vtk and .ply) to " << out_dir << "\n";
   return kExitOk;

@@ -7,11 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <unordered_map>
 #include <utility>
 
+#include "io/mesh_file_checks.h"
 #include "vcrf/error.h"
+#include "vcrf/input_limits.h"
 
 namespace vcrf {
 namespace {
@@ -93,6 +96,7 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
     if (!probe) throw InputError("cannot read mesh file '" + name + "'");
     if (probe.peek() == std::ifstream::traits_type::eof()) throw InputError(name + ": the file is empty");
   }
+  check_mesh_file_structure(file);  // before assimp, which trusts a file's counts and indices
   Assimp::Importer importer;
   // Points and lines are sorted out of the triangles so that they can be refused by name. Identical
   // vertices are joined below by exact position (assimp's own joining compares normals too, and costs
@@ -112,11 +116,16 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
     if (options.mesh_index >= 0 && static_cast<int>(m) != options.mesh_index) continue;
     const aiMesh* mesh = scene->mMeshes[m];
     const int base = static_cast<int>(out.mesh.vertices.size());
+    if (mesh->mNumVertices > static_cast<unsigned>(std::numeric_limits<int>::max() - base))
+      throw InputError(name + ": more vertices than vcrf can index (" + std::to_string(mesh->mNumVertices) + ")");
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       const Vec3 q = options.scale * Vec3(p.x, p.y, p.z);
       if (!q.allFinite())
         throw InputError(name + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) + " is not finite (NaN or infinity)");
+      if (q.cwiseAbs().maxCoeff() > kMaxCoordinateMm)
+        throw InputError(name + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
+                         " is too far out (after --scale): coordinates must lie within +-1e9 mm");
       out.mesh.vertices.push_back(q);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -125,6 +134,11 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
         ++non_triangles;
         continue;
       }
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw InputError(name + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " names vertex " +
+                           std::to_string(face.mIndices[k]) + ", the mesh has " + std::to_string(mesh->mNumVertices) +
+                           " vertices");
       raw.push_back({base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
                      base + static_cast<int>(face.mIndices[2])});
     }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "vcrf/error.h"
+#include "vcrf/input_limits.h"
 
 namespace vcrf {
 
@@ -37,6 +38,9 @@ BezierPatch parse_bezier_json(const std::string& text, const std::string& origin
         v[k] = p[k].get<double>();
       }
       if (!v.allFinite()) throw InputError(where + " is not finite");
+      if (v.cwiseAbs().maxCoeff() > kMaxCoordinateMm)
+        throw InputError(where + " is too far out: coordinates must lie within +-1e9 mm (their squares and "
+                         "products must not overflow)");
       row.push_back(v);
     }
     net.push_back(std::move(row));

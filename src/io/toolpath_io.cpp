@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -69,8 +71,8 @@ PositionKind kind_from_field(const std::string& s, const std::string& where) {
   }
 }
 
-Toolpath parse_csv(const std::string& text, const std::string& origin) {
-  std::istringstream in(text);
+/// Reads the rows one line at a time: a toolpath of gigabytes is never held as text.
+Toolpath parse_csv(std::istream& in, const std::string& origin) {
   std::string line;
   if (!std::getline(in, line)) throw InputError(origin + ": empty toolpath file");
   if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -151,7 +153,27 @@ nlohmann::json provenance_json(const ToolpathProvenance& p) {
 
 nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
-Toolpath parse_json(const std::string& text, const std::string& origin) {
+/// An integer field: a number with no fraction that fits an int (nlohmann would convert 1e20 or 2.5
+/// to an int silently, or with undefined behaviour).
+int json_int(const nlohmann::json& j, const char* key, const std::string& origin) {
+  const nlohmann::json& v = j.at(key);
+  if (v.is_number_integer() || v.is_number_unsigned()) {
+    if (v.is_number_unsigned() ? v.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                               : v.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                     v.get<std::int64_t>() <= std::numeric_limits<int>::max())
+      return static_cast<int>(v.get<std::int64_t>());
+  } else if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (x == std::floor(x) && x >= std::numeric_limits<int>::min() && x <= std::numeric_limits<int>::max())
+      return static_cast<int>(x);
+  } else {
+    throw InputError(origin + ": field '" + key + "' must be an integer, found " + v.dump());
+  }
+  throw InputError(origin + ": field '" + key + "' must be an integer from " + std::to_string(std::numeric_limits<int>::min()) +
+                   " to " + std::to_string(std::numeric_limits<int>::max()) + ", found " + v.dump());
+}
+
+Toolpath parse_json(std::istream& text, const std::string& origin) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
@@ -162,8 +184,8 @@ Toolpath parse_json(const std::string& text, const std::string& origin) {
   try {
     for (const auto& j : doc.at("positions")) {
       ToolPosition p;
-      p.pass = j.at("pass").get<int>();
-      p.index = j.at("index").get<int>();
+      p.pass = json_int(j, "pass", origin);
+      p.index = json_int(j, "index", origin);
       p.kind = kind_from_field(j.at("kind").get<std::string>(), origin);
       auto v3 = [&](const char* key) {
         const auto& a = j.at(key);
@@ -178,6 +200,8 @@ Toolpath parse_json(const std::string& text, const std::string& origin) {
       if (std::abs(p.axis.norm() - 1) > 1e-6) throw InputError(origin + ": an axis is not a unit vector");
       p.drop_z = j.at("drop_z").get<double>();
       p.tilt_deg = j.at("tilt_deg").get<double>();
+      if (!p.footprint.allFinite() || !std::isfinite(p.drop_z) || !std::isfinite(p.tilt_deg))
+        throw InputError(origin + ": footprint, drop_z or tilt_deg is not finite");
       if (j.contains("p1") && !j["p1"].is_null()) p.p1 = v3("p1");
       if (j.contains("p2") && !j["p2"].is_null()) p.p2 = v3("p2");
       p.status = status_from_string(j.at("status").get<std::string>(), origin);
@@ -279,12 +303,16 @@ void write_toolpath(const Toolpath& path, const std::filesystem::path& file, Too
 Toolpath read_toolpath(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError("cannot read toolpath file '" + file.string() + "'");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) throw InputError(file.string() + ": empty toolpath file");
-  return text[first] == '{' ? parse_json(text, file.string()) : parse_csv(text, file.string());
+  // Streamed, never read whole: the first character that is not blank says JSON or CSV.
+  in >> std::ws;
+  const int first = in.peek();
+  if (first == std::ifstream::traits_type::eof()) {
+    if (in.bad()) throw InputError("cannot read toolpath file '" + file.string() + "' (read failed)");
+    throw InputError(file.string() + ": empty toolpath file");
+  }
+  Toolpath path = first == '{' ? parse_json(in, file.string()) : parse_csv(in, file.string());
+  if (in.bad()) throw InputError("cannot read toolpath file '" + file.string() + "' (read failed)");
+  return path;
 }
 
 ToolpathFormat toolpath_format_from_string(const std::string& name) {

@@ -39,6 +39,8 @@ constexpr double kExclusion = 1e-3;
 constexpr double kPolarZoneSpacings = 3;
 /// Discrete minima offered per circular-ray search, as a multiple of the searches spent on them.
 constexpr int kStartsOffered = 4;
+/// More starts than samples in any shadow is a typing error; the bound keeps kStartsOffered * starts an int.
+constexpr int kMaxStartsPerSearch = 100000;
 /// The polar grid about P: radii (log-spaced from kNearP to the polar zone) x directions, and how many of
 /// its discrete minima start searches. Where the surface is not smooth at P (meshes, patch edges) the
 /// valleys running out from P are narrow and the grid is finer.
@@ -124,8 +126,8 @@ Planner::Planner(const PartSurface& surface, const Cutter& cutter, const PlanOpt
     msg << "lift clearance must be a non-negative number of mm";
   else if (!std::isfinite(options.full_grid_spacing_mm) || options.full_grid_spacing_mm < 0)
     msg << "full-grid spacing must be a non-negative number of mm (0: from the drop tolerance)";
-  else if (options.starts_per_search < 1)
-    msg << "starts per search must be at least 1";
+  else if (options.starts_per_search < 1 || options.starts_per_search > kMaxStartsPerSearch)
+    msg << "starts per search must be 1 to " << kMaxStartsPerSearch << ", got " << options.starts_per_search;
   if (!msg.str().empty()) throw InputError(msg.str());
   if (surface.samples().size() == 0) throw InputError("the surface has no samples");
   impl_ = std::make_unique<Impl>(surface, cutter, options);

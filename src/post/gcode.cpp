@@ -25,7 +25,12 @@ class ProgramWriter {
  public:
   explicit ProgramWriter(const Machine& m) : m_(m), tilt_(tilt_axis_letter(m.family)) {}
 
-  void comment(const std::string& text) { out_ << "(" << text << ")\n"; }
+  /// A comment. Its text can come from a machine file: a parenthesis would end or nest the comment and a
+  /// control character (a newline) would start a line of its own, so they become '[', ']' and ' '.
+  void comment(std::string text) {
+    for (char& c : text) c = c == '(' ? '[' : c == ')' ? ']' : static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? ' ' : c;
+    out_ << "(" << text << ")\n";
+  }
   void line(const std::string& text) { out_ << text << "\n"; }
 
   /// A cutting move to `a` at the cut feed.

@@ -76,6 +76,10 @@ Machine parse(const Json& doc) {
   if (doc.contains("name")) {
     if (!doc["name"].is_string()) throw InputError("\"name\" must be a string");
     m.name = doc["name"].get<std::string>();
+    // The name is written in G-code comments: a newline would start a program line of its own.
+    for (const char c : m.name)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        throw InputError("\"name\" must be one line of printable text (it has a control character such as a newline)");
   }
   m.tool_length_mm = positive_number(required(doc, "tool_length_mm", "machine"), "\"tool_length_mm\"");
   m.part_origin_mm = point(required(doc, "part_origin_mm", "machine"), "\"part_origin_mm\"");

@@ -15,6 +15,10 @@ constexpr int kBisections = 80;
 constexpr double kInvPhi = 0.6180339887498949;
 constexpr double kFlatDerivative = 0.05;  // |f'| below this: Newton would step too far, stay safe
 constexpr double kOvershoot = 1e-11;      // mm: a Newton step may end this far inside the solid
+// Every step moves z up by at least one unit in the last place, so the march ends; this cap is a guard on
+// top of that (a sphere step is at least kConverged, or the loop has returned: far fewer steps than this
+// cross a tool of any size the cutter validation allows at the float resolution of z).
+constexpr int kMaxSteps = 1000000;
 
 /// Distance from X = (x, y, z) to the core (major circle, or disk for a bull-nose), and the z
 /// component of the unit vector from the nearest core point to X (the derivative of D along z).
@@ -58,7 +62,10 @@ double entry_z(const Cutter& cutter, const Pose& pose, double x, double y) {
   auto f = [&](double z) { return core_distance(cutter, pose, x, y, z).d - cutter.ri; };
   double z = std::max(pose.cz - half_chord, lowest_z(cutter, pose));
   int slow_steps = 0;
-  while (z <= top) {
+  for (int step = 0; z <= top; ++step) {
+    // Guard: far from the origin (tips 1000 mm up) a step below the spacing of doubles at z leaves z
+    // where it is; the distance left is then below what z can resolve: z is the entry.
+    if (step == kMaxSteps) return z;
     const CoreDistance c = core_distance(cutter, pose, x, y, z);
     const double fz = c.d - cutter.ri;
     if (fz <= kConverged) return z;
@@ -70,6 +77,7 @@ double entry_z(const Cutter& cutter, const Pose& pose, double x, double y) {
     if (advance <= kConverged) return z;
     if (fz < kNewtonZone && advance == fz) ++slow_steps;
     if (slow_steps < kSlowSteps) {
+      if (z + advance == z) return z;  // the distance left is below the resolution of z
       z += advance;
       continue;
     }
@@ -91,7 +99,9 @@ double entry_z(const Cutter& cutter, const Pose& pose, double x, double y) {
       }
       return in;
     }
-    z = std::max(z_min, a + fz);  // past the near miss, never backwards
+    const double next = std::max(z_min, a + fz);  // past the near miss, never backwards
+    if (!(next > z)) return z;                     // no progress at the resolution of z: at the entry
+    z = next;
   }
   return kMiss;
 }

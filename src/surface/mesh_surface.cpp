@@ -106,8 +106,9 @@ MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move
 
   const Vec2 lo = box.min.head<2>(), hi = box.max.head<2>();
   const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(spacing_mm));
-  const int nx = std::min(kMaxSamplesPerDirection, static_cast<int>(std::ceil(size.x() / spacing_mm)) + 1);
-  const int ny = std::min(kMaxSamplesPerDirection, static_cast<int>(std::ceil(size.y() / spacing_mm)) + 1);
+  // Capped in floating point: a huge part over a tiny spacing must not overflow the int.
+  const int nx = static_cast<int>(std::min<double>(kMaxSamplesPerDirection, std::ceil(size.x() / spacing_mm) + 1));
+  const int ny = static_cast<int>(std::min<double>(kMaxSamplesPerDirection, std::ceil(size.y() / spacing_mm) + 1));
   const Vec2 cell(size.x() / (nx - 1), size.y() / (ny - 1));
   // Grid index of every node; -1 where the vertical line misses the mesh.
   std::vector<int> node(static_cast<size_t>(nx) * ny, -1);
