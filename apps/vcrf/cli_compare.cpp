@@ -73,6 +73,7 @@ int run_compare(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const Cutter cutter = cutter_args.cutter();
+  settle_sample_spacing(vm, plan_args, cutter);
   // A progress line per input planned, on the terminal only (the table goes to stdout).
   std::unique_ptr<ProgressDisplay> display;
   const auto show = [&](const std::string& name) -> PlanProgress {

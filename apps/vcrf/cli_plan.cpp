@@ -100,6 +100,7 @@ int run_plan(const std::vector<std::string>& args) {
     throw InputError("unknown toolpath format '" + format + "' (known: csv, json, apt, gcode)");
   const ToolpathFormat out_format = post ? ToolpathFormat::Csv : toolpath_format_from_string(format);
   prepare_post(vm, format, post_args);  // reads the machine file now: a bad one fails before planning
+  settle_sample_spacing(vm, plan_args, cutter);
   const Part part = load_part(surface_spec, mesh_opt, vm.count("quiet") > 0);
   const std::unique_ptr<PartSurface> surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
   const auto footprint = resolve_footprint(vm, plan_args, part.built_in, surface->bounds());

@@ -1,5 +1,8 @@
 #include "plan_args.h"
 
+#include <cmath>
+#include <sstream>
+
 #include "vcrf/error.h"
 
 namespace vcrf::cli {
@@ -87,6 +90,21 @@ std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanA
   if (a.threads < 0 || a.threads > kMaxThreads)
     throw InputError("--threads must be 0 (one per hardware thread) or a count up to " + std::to_string(kMaxThreads));
   return make_footprint(fp);
+}
+
+void settle_sample_spacing(const po::variables_map& vm, PlanArgs& a, const Cutter& cutter) {
+  const double bound = (cutter.ro + cutter.ri) / 4;
+  if (!(a.sample_spacing_mm > 0) || !std::isfinite(a.sample_spacing_mm))
+    throw InputError("--sample-spacing must be a positive number of mm");
+  if (a.sample_spacing_mm <= bound) return;
+  if (vm.count("sample-spacing") && vm["sample-spacing"].defaulted()) {
+    a.sample_spacing_mm = bound;
+    return;
+  }
+  std::ostringstream msg;
+  msg << "--sample-spacing " << a.sample_spacing_mm << " mm is too coarse for this cutter: the sample spacing must be at most "
+      << "(Ro + Ri) / 4 = " << bound << " mm, or the samples miss the basins the tool sits in and the toolpath gouges";
+  throw InputError(msg.str());
 }
 
 }  // namespace vcrf::cli

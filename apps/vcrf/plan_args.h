@@ -30,4 +30,10 @@ void add_plan_options(po::options_description& desc, PlanArgs& args);
 [[nodiscard]] std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanArgs& args,
                                                             bool built_in, const Box3& part_bounds);
 
+/// The sample spacing is at most (Ro + Ri) / 4: coarser samples miss the basins a tool sits in and the
+/// planner writes gouging positions (measured in docs/hostile-inputs.md). Left at its default, the spacing
+/// is lowered to that bound for a small cutter; given on the command line above it, it is refused.
+/// @throw InputError naming the option and the bound.
+void settle_sample_spacing(const po::variables_map& vm, PlanArgs& args, const Cutter& cutter);
+
 }  // namespace vcrf::cli

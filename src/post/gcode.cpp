@@ -89,6 +89,15 @@ MachineAxes retracted(const Machine& m, const MachineAxes& a, const std::string&
   return r;
 }
 
+/// The part's top is at least as high as its highest tip: at safe Z a vertical tool's tip must be above
+/// every tip of the program, or the moves between passes at safe Z run through the part.
+void check_tip_below_safe_z(const Machine& m, const MachineAxes& a, const ToolPosition& p) {
+  const double tip_z = a.z - m.tool_length_mm * machine_tool_axis(m, a.tilt_deg).z();
+  if (tip_z > m.safe_z_mm - m.tool_length_mm)
+    throw InputError(where(p) + ": the tip is at machine Z " + fixed_number(tip_z, 4) + ", above safe Z less the tool length (" +
+                     fixed_number(m.safe_z_mm - m.tool_length_mm, 4) + "): \"safe_z_mm\" is below the part");
+}
+
 InverseKinematicsResult solve(const Machine& m, const ToolPosition& p, const MachineAxes& previous) {
   InverseKinematicsResult ik = inverse_kinematics(m, {p.tip, p.axis}, previous);
   std::ostringstream at;
@@ -137,6 +146,7 @@ std::string toolpath_to_gcode(const Toolpath& path, const Cutter& cutter, const 
   for (const auto& pass : split_into_passes(path)) {
     w.comment("pass " + std::to_string(pass.front().pass));
     const std::vector<MachineAxes> axes = solve_pass(m, pass, previous);
+    for (std::size_t i = 0; i < axes.size(); ++i) check_tip_below_safe_z(m, axes[i], pass[i]);
     // Turn the rotaries at the safe Z, then come down along the pass's first axis.
     w.rapid(axes.front(), /*rotaries_only=*/true);
     w.rapid(retracted(m, axes.front(), "approach to " + where(pass.front())));

@@ -70,7 +70,7 @@ expect_refusal "compare: PLY face index 9" "names vertex 9" compare --surface co
 # Options.
 expect_refusal "extra positional argument" "unexpected argument 'extra.csv'" plan --out "$work/out.csv" extra.csv
 expect_refusal "--starts 1e9" "starts per search" plan --starts 1000000000 --out "$work/out.csv"
-expect_refusal "--sample-spacing 8 mm" "sample spacing" plan --sample-spacing 8 --out "$work/out.csv"
+expect_refusal "--sample-spacing 8 mm" "too coarse for this cutter" plan --sample-spacing 8 --out "$work/out.csv"
 expect_refusal "huge radii" "radii" plan --ro 1e200 --ri 1e200 --out "$work/out.csv"
 
 # Toolpath files.

@@ -122,6 +122,16 @@ TEST(HostileInput, MachineNameWithParenthesesCannotNestTheGcodeComment) {
   }
 }
 
+TEST(HostileInput, SafeZBelowThePartIsRefusedAtPostTime) {
+  // safe_z_mm 150 with a 100 mm tool: a vertical tip at safe Z is at 50 mm, the tiny toolpath cuts at 80.
+  std::string text = machine_named(R"("low")");
+  text.replace(text.find("\"safe_z_mm\": 300"), 16, "\"safe_z_mm\": 150");
+  const Machine m = machine_from_json(text, "m.json");
+  const std::string msg = refusal([&] { (void)toolpath_to_gcode(test::tiny_toolpath(), Cutter{CutterKind::Torus, 6.7, 6.0}, m); });
+  EXPECT_NE(msg.find("\"safe_z_mm\" is below the part"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("pass 0 index 0"), std::string::npos) << msg;
+}
+
 // ---- floating-point loops ---------------------------------------------------------------------------
 
 TEST(HostileInput, EntryIntoAToolLiftedFarUpTerminatesAtTheSameHeight) {
