@@ -50,8 +50,9 @@ PatchSurface::PatchSurface(BezierPatch patch, double spacing_mm) : patch_(std::m
   const double len_u = longest_control_polygon(patch_, true);
   const double len_v = longest_control_polygon(patch_, false);
   if (!(len_u > 0) || !(len_v > 0)) throw InputError("the Bézier patch is degenerate (all control points coincide along a direction)");
-  const int nu = std::clamp(static_cast<int>(std::ceil(len_u / spacing_mm)) + 1, 3, kMaxSamplesPerDirection);
-  const int nv = std::clamp(static_cast<int>(std::ceil(len_v / spacing_mm)) + 1, 3, kMaxSamplesPerDirection);
+  // Clamped in floating point: a tiny spacing must not overflow the int (undefined behaviour).
+  const int nu = static_cast<int>(std::clamp(std::ceil(len_u / spacing_mm) + 1, 3.0, double(kMaxSamplesPerDirection)));
+  const int nv = static_cast<int>(std::clamp(std::ceil(len_v / spacing_mm) + 1, 3.0, double(kMaxSamplesPerDirection)));
   if (static_cast<double>(nu) * nv > 4e7)
     throw InputError("sample spacing " + std::to_string(spacing_mm) + " mm would need more than 40 million samples");
   const double du = 1.0 / (nu - 1), dv = 1.0 / (nv - 1);

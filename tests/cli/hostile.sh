@@ -71,6 +71,7 @@ expect_refusal "compare: PLY face index 9" "names vertex 9" compare --surface co
 expect_refusal "extra positional argument" "unexpected argument 'extra.csv'" plan --out "$work/out.csv" extra.csv
 expect_refusal "--starts 1e9" "starts per search" plan --starts 1000000000 --out "$work/out.csv"
 expect_refusal "--sample-spacing 8 mm" "too coarse for this cutter" plan --sample-spacing 8 --out "$work/out.csv"
+expect_refusal "--sample-spacing 1e-300" "40 million samples" plan --sample-spacing 1e-300 --out "$work/out.csv"
 expect_refusal "huge radii" "radii" plan --ro 1e200 --ri 1e200 --out "$work/out.csv"
 
 # Toolpath files.
