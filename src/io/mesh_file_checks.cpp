@@ -137,9 +137,7 @@ class PlyChecker {
         }
         if (!ok) fail("PLY property line '" + line + "' is not understood");
         e.properties.push_back(p);
-      } else {
-        fail("PLY header line '" + line + "' is not understood");
-      }
+      }  // other lines (comment text without "comment", as some exporters write) are left to assimp
     }
     fail("PLY header without 'end_header'");
   }
