@@ -122,6 +122,7 @@ int run_compare(const std::vector<std::string>& args) {
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const Cutter cutter = cutter_args.cutter();
   (void)placed(Part{}, placement);  // a bad placement is refused before any planning
+  settle_sample_spacing(vm, plan_args, cutter);
   // A progress line per input planned, on the terminal only (the table goes to stdout).
   std::unique_ptr<ProgressDisplay> display;
   const auto show = [&](const std::string& name) -> PlanProgress {

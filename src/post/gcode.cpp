@@ -39,9 +39,10 @@ class ProgramWriter {
  public:
   ProgramWriter(const Machine& m, const GcodeOptions& o) : m_(m), o_(o), tilt_(tilt_axis_letter(m.family)) {}
 
-  /// A comment block; parentheses inside become brackets (controllers end a comment at the first ')').
+  /// A comment. Its text can come from a machine file: a parenthesis would end or nest the comment and a
+  /// control character (a newline) would start a line of its own, so they become '[', ']' and ' '.
   void comment(std::string text) {
-    for (char& c : text) c = c == '(' ? '[' : c == ')' ? ']' : c;
+    for (char& c : text) c = c == '(' ? '[' : c == ')' ? ']' : static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? ' ' : c;
     out_ << "(" << text << ")\n";
   }
   void line(const std::string& text) { out_ << text << "\n"; }
