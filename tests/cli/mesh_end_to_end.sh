@@ -44,7 +44,10 @@ awk -v o="$order" 'BEGIN { exit !(o > 1.6 && o < 2.6) }' || fail "mesh-to-patch 
 "$VCRF" plan --surface "$ROOT/meshes/saddle-fine.stl" --mesh-model smooth "${small[@]}" --out "$work/smooth.csv" \
   > /dev/null 2>&1 || fail "plan --mesh-model smooth"
 "$VCRF" verify --toolpath "$work/smooth.csv" --surface "$ROOT/meshes/saddle-fine.stl" --tolerance 1e-6 \
-  --contact-tolerance 0.01 > "$work/verify.txt" 2> /dev/null || { cat "$work/verify.txt"; fail "smooth model: verify"; }
+  --contact-tolerance 0.01 --positions-only > "$work/verify.txt" 2> /dev/null || { cat "$work/verify.txt"; fail "smooth model: verify"; }
+# and its motion within the default tolerance (the chordal tolerance the planner held)
+"$VCRF" verify --toolpath "$work/smooth.csv" --surface "$ROOT/meshes/saddle-fine.stl" \
+  --contact-tolerance 0.01 > "$work/verify.txt" 2> /dev/null || { cat "$work/verify.txt"; fail "smooth model: verify the motion"; }
 "$VCRF" compare --surface saddle --with "$ROOT/meshes/saddle-coarse.stl" --with "$ROOT/meshes/saddle-fine.stl" \
   --mesh-model smooth "${small[@]}" --csv "$work/smooth-compare.csv" > "$work/compare.txt" 2> /dev/null
 cat "$work/compare.txt"
