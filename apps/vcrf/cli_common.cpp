@@ -53,9 +53,14 @@ void warn_if_tool_larger(const Part& part, const Box3& bounds, const Cutter& cut
   const double diameter = 2 * (cutter.ro + cutter.ri);
   const Vec3 size = bounds.max - bounds.min;
   if (quiet || !(size.x() < diameter && size.y() < diameter)) return;
+  const auto mm = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return std::string(text);
+  };
   std::cerr << "vcrf: warning: " << part.name << ": the tool (diameter " << shortest_decimal(diameter)
-            << " mm) is larger than the part (" << shortest_decimal(size.x()) << " x " << shortest_decimal(size.y())
-            << " mm in XY): every position rests on the part's rim\n";
+            << " mm) is larger than the part (" << mm(size.x()) << " x " << mm(size.y())
+            << " mm in XY): most positions rest on the part's edge (not cut, or cut with --positions-only)\n";
 }
 
 double smooth_model_deviation(const TriangleMesh& mesh) {
