@@ -126,6 +126,15 @@ class ProgramWriter {
 };
 
 /// `a` moved along the machine tool axis until the gauge point is at the safe Z (never downwards).
+/// The part's top is at least as high as its highest tip: at safe Z a vertical tool's tip must be above
+/// every tip of the program, or the moves between segments at safe Z run through the part.
+void check_tip_below_safe_z(const Machine& m, const MachineAxes& a, const ToolPosition& p) {
+  const double tip_z = a.z - m.tool_length_mm * machine_tool_axis(m, a.tilt_deg).z();
+  if (tip_z > m.safe_z_mm - m.tool_length_mm)
+    throw InputError(where(p) + ": the tip is at machine Z " + fixed_number(tip_z, 4) + ", above safe Z less the tool length (" +
+                     fixed_number(m.safe_z_mm - m.tool_length_mm, 4) + "): \"safe_z_mm\" is below the part");
+}
+
 MachineAxes retracted(const Machine& m, const MachineAxes& a, const std::string& context) {
   const Vec3 axis = machine_tool_axis(m, a.tilt_deg);
   if (axis.z() < kMinRetractAxisZ)
@@ -225,7 +234,10 @@ class GcodePoster {
 
   void run(std::span<const ToolPosition> rows, const RotaryRun& run) {
     std::vector<MachineAxes> axes;
-    for (std::size_t i = run.begin; i < run.end; ++i) axes.push_back(solved(rows[i], run.rotaries[i - run.begin]));
+    for (std::size_t i = run.begin; i < run.end; ++i) {
+      axes.push_back(solved(rows[i], run.rotaries[i - run.begin]));
+      if (!is_link(rows[i].kind)) check_tip_below_safe_z(m_, axes.back(), rows[i]);
+    }
     // Turn the rotaries at the safe Z, move across above the first row along its axis, come down.
     w_.rapid(axes.front(), /*rotaries_only=*/true);
     w_.rapid(retracted(m_, axes.front(), "approach to " + where(rows[run.begin])));

@@ -67,6 +67,8 @@ for k, r in enumerate(rows):
     else:
         bad.append(f"row {k}: kind {kind} in a motion toolpath")
     prev = r
+if worst_step > 2.5 + 1e-6:
+    bad.append(f"an axis step of {worst_step:.3f} deg, above the default --max-axis-step 2.5")
 if rows[-1]["kind"] != "retract":
     bad.append("the program does not end with a retract")
 print(f"{path}: {len(rows)} rows, largest tilt {worst_tilt:.2f} deg, largest axis step {worst_step:.2f} deg")
