@@ -6,23 +6,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 
-# expect_refusal NAME PATTERN ARGS...: vcrf must exit 2, print PATTERN on stderr, write no --out file.
-expect_refusal() {
-  local name=$1 pattern=$2
-  shift 2
-  rm -f "$work/out.csv"
-  "$VCRF" "$@" > "$work/stdout" 2> "$work/stderr"
-  local rc=$?
-  if [ $rc -ne 2 ]; then
-    echo "FAIL $name: exit $rc, expected 2"; failures=$((failures + 1))
-  elif ! grep -qi -- "$pattern" "$work/stderr"; then
-    echo "FAIL $name: message does not mention '$pattern':"; cat "$work/stderr"; failures=$((failures + 1))
-  elif ls "$work" | grep -q "out.csv"; then
-    echo "FAIL $name: left an output file behind"; failures=$((failures + 1))
-  else
-    echo "ok   $name: $(head -1 "$work/stderr")"
-  fi
-}
+source "$(dirname "$0")/refusal.sh"
 
 printf '{"type": "bezier", "control_points": [[[0,0,0],[1,0,0]]' > "$work/truncated.json"
 printf '{"type": "bezier", "control_points": [[[0,0,0],[10,0,0]],[[0,10,NaN],[10,10,0]]]}' > "$work/nan.json"

@@ -1,32 +1,15 @@
 #!/usr/bin/env bash
 # The hostile probe's findings (issue 10), as a user meets them on the command line: each is refused with a
-# message naming the problem (exit 2, no output left behind) or now finishes correctly. The sanitizer build
-# runs this script too (.ci/run), so a crash, a leak or undefined behaviour on these inputs fails CI.
+# message naming the problem (exit 2, no output left behind) or now finishes correctly. The sanitizer run
+# (scripts/test-sanitized.sh) runs this script too, so a crash, a leak or undefined behaviour on these
+# inputs fails it.
 set -uo pipefail
 VCRF=${VCRF:?set VCRF to the vcrf binary}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
 
-# expect_refusal NAME PATTERN ARGS...: vcrf must exit 2, print PATTERN on stderr, write no out* file.
-expect_refusal() {
-  local name=$1 pattern=$2
-  shift 2
-  rm -rf "$work"/out*
-  timeout 300 "$VCRF" "$@" > "$work/stdout" 2> "$work/stderr"
-  local rc=$?
-  if [ $rc -ne 2 ]; then
-    echo "FAIL $name: exit $rc, expected 2"; cat "$work/stderr"; failures=$((failures + 1))
-  elif ! grep -qi -- "$pattern" "$work/stderr"; then
-    echo "FAIL $name: message does not mention '$pattern':"; cat "$work/stderr"; failures=$((failures + 1))
-  elif ls "$work" | grep -q "^out"; then
-    echo "FAIL $name: left an output behind: $(ls "$work" | grep '^out')"; failures=$((failures + 1))
-  elif ls -a "$work" | grep -q '\.tmp'; then
-    echo "FAIL $name: left a temporary file behind"; failures=$((failures + 1))
-  else
-    echo "ok   $name: $(head -1 "$work/stderr")"
-  fi
-}
+source "$(dirname "$0")/refusal.sh"
 
 # expect_success NAME SECONDS ARGS...: vcrf must exit 0 within SECONDS (the probe's hangs).
 expect_success() {
