@@ -41,9 +41,7 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
   footprint.reserve(layout.stations.size());
   for (std::size_t k = 0; k < layout.stations.size(); ++k)
     footprint.push_back({layout.stations[k].pass, static_cast<int>(k), layout.stations[k].xy, PositionKind::Cut});
-  std::vector<ToolPosition> planned;
-  planned.reserve(footprint.size());
-  for (PositionReport& r : planner.plan_reports(footprint, run)) planned.push_back(r.position);
+  const std::vector<ToolPosition> planned = planner.plan(footprint, run).positions;
 
   SegmentCounts counts;
   const std::vector<std::vector<ToolPosition>> stretches = cutting_segments(layout, planned, region, counts);
