@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs everything vcrf needs to build and test on a fresh Debian 12 machine (run as root).
-# python3-matplotlib draws `vcrf plot`'s figures.
+# python3-matplotlib draws `vcrf plot`'s figures; OpenCASCADE (libocct-*) reads STEP and IGES parts.
 # CMake finds them as: Eigen3, CGAL, Boost (program_options), nlohmann_json, assimp, GTest, benchmark
 # (Google Benchmark, for the optional ray-kernel micro-benchmarks).
 set -euo pipefail
@@ -11,4 +11,5 @@ apt-get install -y --no-install-recommends \
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
   libboost-dev libboost-program-options-dev \
   nlohmann-json3-dev libassimp-dev assimp-testmodels python3 python3-matplotlib \
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-modeling-data-dev libocct-foundation-dev

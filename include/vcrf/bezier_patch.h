@@ -4,18 +4,17 @@
 #include <string_view>
 #include <vector>
 
+#include "vcrf/face.h"
 #include "vcrf/geometry.h"
 
 namespace vcrf {
 
 /// S(u, v) = sum_i sum_j P_ij B_i^m(u) B_j^n(v), 0 <= u, v <= 1, with an (m+1) x (n+1) control net.
 /// Row i of the net runs along u, column j along v.
-class BezierPatch {
+class BezierPatch final : public Face {
  public:
   /// Value and derivatives of S at one parameter.
-  struct Jet {
-    Vec3 p, su, sv, suu, suv, svv;
-  };
+  using Jet = SurfaceJet;
 
   /// @throw InputError if the net is not rectangular, smaller than 2 x 2, or holds a non-finite value.
   explicit BezierPatch(std::vector<std::vector<Vec3>> net);
@@ -30,6 +29,16 @@ class BezierPatch {
   [[nodiscard]] Vec3 normal(double u, double v) const;
   /// Box of the control net, which contains the patch (convex hull property).
   [[nodiscard]] Box3 control_box() const;
+
+  // The Face contract, over [0, 1] x [0, 1].
+  [[nodiscard]] Vec2 param_lo() const override { return Vec2(0, 0); }
+  [[nodiscard]] Vec2 param_hi() const override { return Vec2(1, 1); }
+  [[nodiscard]] Vec3 point(const Vec2& uv) const override { return point(uv.x(), uv.y()); }
+  [[nodiscard]] SurfaceJet jet(const Vec2& uv) const override { return jet(uv.x(), uv.y()); }
+  /// dS/du is a Bézier patch with net m (P_{i+1,j} - P_ij): |S_u| <= m max |P_{i+1,j} - P_ij|.
+  [[nodiscard]] Vec2 speed_bound() const override;
+  [[nodiscard]] Box3 hull_box() const override { return control_box(); }
+  [[nodiscard]] std::string_view kind() const override { return "bezier"; }
 
  private:
   int rows_ = 0, cols_ = 0;

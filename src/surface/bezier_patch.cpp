@@ -1,5 +1,6 @@
 #include "vcrf/bezier_patch.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -129,6 +130,16 @@ BezierPatch::Jet BezierPatch::jet(double u, double v) const {
     j.svv += bu[a] * c2;
   }
   return j;
+}
+
+Vec2 BezierPatch::speed_bound() const {
+  double along_u = 0, along_v = 0;
+  for (int i = 0; i < rows_; ++i)
+    for (int j = 0; j < cols_; ++j) {
+      if (i + 1 < rows_) along_u = std::max(along_u, (control_point(i + 1, j) - control_point(i, j)).norm());
+      if (j + 1 < cols_) along_v = std::max(along_v, (control_point(i, j + 1) - control_point(i, j)).norm());
+    }
+  return Vec2(degree_u() * along_u, degree_v() * along_v);
 }
 
 Vec3 BezierPatch::normal(double u, double v) const {

@@ -1,0 +1,48 @@
+// Tensor-product B-spline and NURBS patches of any degrees: points, first and second derivatives.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vcrf/face.h"
+
+namespace vcrf {
+
+/// What defines a NURBS patch, as the surface JSON ("type": "nurbs") and CAD import give it.
+/// control_points[i][j] runs along u with i (n_u = knots_u.size() - degree_u - 1 rows) and along v
+/// with j; weights has the same shape or is empty (a B-spline: all weights 1).
+struct NurbsData {
+  int degree_u = 0, degree_v = 0;
+  std::vector<double> knots_u, knots_v;
+  std::vector<std::vector<Vec3>> control_points;
+  std::vector<std::vector<double>> weights;
+};
+
+/// S(u, v) = sum_ij w_ij P_ij N_i,p(u) N_j,q(v) / sum_ij w_ij N_i,p(u) N_j,q(v) over
+/// [knots_u[p], knots_u[n_u]] x [knots_v[q], knots_v[n_v]]; knot vectors clamped, unclamped or with
+/// repeated interior knots.
+class NurbsPatch final : public Face {
+ public:
+  /// @throw InputError naming the problem (prefixed by `origin` when given): decreasing knots, knot
+  /// counts that do not match degree and net, non-positive or non-finite weights, degrees below 1 or
+  /// beyond the net, an empty or ragged net, an empty parameter domain, non-finite values.
+  explicit NurbsPatch(NurbsData data, const std::string& origin = "");
+
+  [[nodiscard]] const NurbsData& data() const { return data_; }
+  [[nodiscard]] bool rational() const { return rational_; }
+
+  [[nodiscard]] Vec2 param_lo() const override;
+  [[nodiscard]] Vec2 param_hi() const override;
+  [[nodiscard]] Vec3 point(const Vec2& uv) const override;
+  [[nodiscard]] SurfaceJet jet(const Vec2& uv) const override;
+  [[nodiscard]] Vec2 speed_bound() const override;
+  [[nodiscard]] Box3 hull_box() const override;
+  [[nodiscard]] std::string_view kind() const override { return rational_ ? "nurbs" : "bspline"; }
+
+ private:
+  NurbsData data_;
+  bool rational_ = false;
+  // (implementation's precomputed state: flattened homogeneous net, speed bounds, hull box)
+};
+
+}  // namespace vcrf
