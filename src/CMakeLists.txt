@@ -7,7 +7,7 @@ add_library(vcrf_core
   surface/smoothed_mesh_surface.cpp
   surface/mesh_height_grid.cpp
   surface/tessellate.cpp
-  surface/patch_xy_inverse.cpp
+  surface/face_xy_inverse.cpp
   sampling/shadow_index.cpp
   sampling/sample_neighbours.cpp
   tool/cutter.cpp

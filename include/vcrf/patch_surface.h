@@ -8,7 +8,7 @@
 
 namespace vcrf {
 
-class PatchXYInverse;
+class FaceXYInverse;
 
 class PatchSurface final : public PartSurface {
  public:
@@ -31,7 +31,7 @@ class PatchSurface final : public PartSurface {
 
  private:
   BezierPatch patch_;
-  std::unique_ptr<PatchXYInverse> xy_inverse_;
+  std::unique_ptr<FaceXYInverse> xy_inverse_;
   SampleSet samples_;
   Box3 bounds_;
   ParamDomain domain_;

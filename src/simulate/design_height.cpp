@@ -15,15 +15,16 @@ constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-PatchHeight::PatchHeight(const BezierPatch& patch) : patch_(patch), inverse_(patch) {}
+PatchHeight::PatchHeight(const BezierPatch& patch)
+    : face_{std::shared_ptr<const Face>(&patch, [](const Face*) {}), {}, "patch"}, inverse_(face_) {}
 
 double PatchHeight::height(double x, double y) {
-  std::optional<Vec2> uv = last_ok_ ? invert_xy_from(patch_, x, y, last_uv_) : std::nullopt;
-  if (!uv) uv = inverse_.param_at(patch_, x, y);
+  std::optional<Vec2> uv = last_ok_ ? invert_xy_from(*face_.surface, x, y, last_uv_) : std::nullopt;
+  if (!uv) uv = inverse_.param_at(face_, x, y);
   last_ok_ = uv.has_value();
   if (!uv) return kNone;
   last_uv_ = *uv;
-  return patch_.point(uv->x(), uv->y()).z();
+  return face_.surface->point(*uv).z();
 }
 
 MeshHeight::MeshHeight(const TriangleMesh& mesh) : mesh_(mesh) {

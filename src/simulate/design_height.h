@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "surface/patch_xy_inverse.h"
+#include "surface/face_xy_inverse.h"
 #include "vcrf/bezier_patch.h"
 #include "vcrf/geometry.h"
 #include "vcrf/triangle_mesh.h"
@@ -21,7 +21,7 @@ class DesignHeight {
 };
 
 /// A Bézier patch read as a height field: (u, v) with x(u, v) = x, y(u, v) = y is found by Newton's
-/// method (surface/patch_xy_inverse.h), from the previous query's answer (grid points come in rows)
+/// method (surface/face_xy_inverse.h), from the previous query's answer (grid points come in rows)
 /// or else from the nearest point of a coarse (u, v) grid. Then z(u, v) is exact.
 /// A patch that folds over itself in XY gives one of its sheets. Not thread-safe (the warm start).
 class PatchHeight final : public DesignHeight {
@@ -31,8 +31,8 @@ class PatchHeight final : public DesignHeight {
   [[nodiscard]] Box3 bounds() const override { return inverse_.bounds(); }
 
  private:
-  const BezierPatch& patch_;
-  PatchXYInverse inverse_;
+  PartFace face_;  // the patch, not owned
+  FaceXYInverse inverse_;
   Vec2 last_uv_{0.5, 0.5};
   bool last_ok_ = false;
 };

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "surface/patch_xy_inverse.h"
+#include "surface/face_xy_inverse.h"
 #include "vcrf/error.h"
 
 namespace vcrf {
@@ -84,14 +84,14 @@ PatchSurface::PatchSurface(BezierPatch patch, double spacing_mm) : patch_(std::m
   }
   if (!(scale_u > 0) || !(scale_v > 0)) throw InputError("the Bézier patch is degenerate (zero derivative everywhere)");
   domain_ = ParamDomain{Vec2(0, 0), Vec2(1, 1), Vec2(du, dv), std::max(du * scale_u, dv * scale_v)};
-  xy_inverse_ = std::make_unique<PatchXYInverse>(patch_);
+  xy_inverse_ = std::make_unique<FaceXYInverse>(PartFace{std::shared_ptr<const Face>(&patch_, [](const Face*) {}), {}, "patch"});
 }
 
 PatchSurface::~PatchSurface() = default;
 PatchSurface::PatchSurface(PatchSurface&&) noexcept = default;
 
 std::optional<double> PatchSurface::height_at(const Vec2& xy) const {
-  const std::optional<Vec2> uv = xy_inverse_->param_at(patch_, xy.x(), xy.y());
+  const std::optional<Vec2> uv = xy_inverse_->param_at(PartFace{std::shared_ptr<const Face>(&patch_, [](const Face*) {}), {}, "patch"}, xy.x(), xy.y());
   if (!uv) return std::nullopt;
   return patch_.point(uv->x(), uv->y()).z();
 }
