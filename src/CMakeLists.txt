@@ -2,6 +2,10 @@
 add_library(vcrf_core
   surface/bezier_patch.cpp
   part/part.cpp
+  part/moved_part.cpp
+  part/planner_surface.cpp
+  part/part_io.cpp
+  surface/part_surface.cpp
   surface/patch_surface.cpp
   surface/mesh_surface.cpp
   surface/smoothed_mesh_surface.cpp

@@ -9,10 +9,8 @@
 
 #include "io/file_reading.h"
 #include "vcrf/error.h"
-#include "vcrf/mesh_surface.h"
-#include "vcrf/patch_surface.h"
+#include "vcrf/planner_surface.h"
 #include "vcrf/smoothed_mesh_surface.h"
-#include "vcrf/surface_io.h"
 
 namespace vcrf::cli {
 namespace {
@@ -45,10 +43,6 @@ po::typed_value<double>* decimal_value(double* target) {
   return po::value(target)->default_value(*target, shortest_decimal(*target));
 }
 
-Box3 part_bounds(const Part& part, const PartSurface& surface) {
-  return part.mesh ? part.mesh->bounds() : surface.bounds();
-}
-
 void warn_if_tool_larger(const Part& part, const Box3& bounds, const Cutter& cutter, bool quiet) {
   const double diameter = 2 * (cutter.ro + cutter.ri);
   const Vec3 size = bounds.max - bounds.min;
@@ -58,7 +52,7 @@ void warn_if_tool_larger(const Part& part, const Box3& bounds, const Cutter& cut
     std::snprintf(text, sizeof text, "%.6g", v);
     return std::string(text);
   };
-  std::cerr << "vcrf: warning: " << part.name << ": the tool (diameter " << shortest_decimal(diameter)
+  std::cerr << "vcrf: warning: " << part.name() << ": the tool (diameter " << shortest_decimal(diameter)
             << " mm) is larger than the part (" << mm(size.x()) << " x " << mm(size.y())
             << " mm in XY): most positions rest on the part's edge (not cut, or cut with --positions-only)\n";
 }
@@ -70,11 +64,11 @@ double smooth_model_deviation(const TriangleMesh& mesh) {
 
 double contact_tolerance(const std::string& text, const Part& part, double tolerance, std::string& note) {
   if (text == "auto") {
-    if (!part.mesh) {
+    if (!part.mesh()) {
       note = "contact tolerance auto: " + shortest_decimal(tolerance) + " mm (a patch: --tolerance)\n";
       return tolerance;
     }
-    const double deviation = smooth_model_deviation(*part.mesh);
+    const double deviation = smooth_model_deviation(*part.mesh());
     char line[200];
     std::snprintf(line, sizeof line, "contact tolerance auto: %.3g mm (--tolerance + the mesh's deviation from its smooth model, %.3g mm)\n",
                   tolerance + deviation, deviation);
@@ -97,37 +91,49 @@ void add_cutter_options(po::options_description& desc, CutterArgs& args) {
       ("ri", po::value(&args.ri)->default_value(args.ri, "6.0"), "minor radius Ri, mm (the insert)");
 }
 
-void add_mesh_options(po::options_description& desc, MeshImportOptions& options) {
+void add_part_options(po::options_description& desc, PartArgs& args) {
   desc.add_options()
-      ("scale", decimal_value(&options.scale),
-       "mesh parts: multiply coordinates by this to get mm (25.4 for inches, 1000 for metres)")
-      ("mesh-index", po::value(&options.mesh_index)->default_value(options.mesh_index),
-       "mesh parts: which mesh of a multi-mesh file, from 0 (-1 joins them all)");
+      ("scale", decimal_value(&args.load.mesh.scale),
+       "mesh parts: multiply coordinates by this to get mm (25.4 for inches, 1000 for metres); STEP and "
+       "IGES parts are converted to mm from the file's own unit")
+      ("mesh-index", po::value(&args.load.mesh.mesh_index)->default_value(args.load.mesh.mesh_index),
+       "mesh parts: which mesh of a multi-mesh file, from 0 (-1 joins them all)")
+      ("faces", po::value(&args.faces)->default_value(args.faces),
+       "STEP and IGES parts: the faces to read, by index from 0 in the file's order (e.g. 0,2,5), or all");
 }
 
-Part load_part(const std::string& spec, const MeshImportOptions& options, bool quiet) {
-  Part part;
-  if (is_mesh_file(spec)) {
-    ImportedMesh imported = import_mesh(spec, options);
-    if (!quiet)
-      for (const std::string& w : imported.warnings) std::cerr << "vcrf: warning: " << spec << ": " << w << "\n";
-    part.name = spec;
-    part.mesh = std::move(imported.mesh);
-    return part;
+PartLoadOptions PartArgs::options() const {
+  PartLoadOptions out = load;
+  out.cad.faces.clear();
+  if (faces == "all") return out;
+  std::size_t at = 0;
+  while (at <= faces.size()) {
+    const std::size_t comma = std::min(faces.find(',', at), faces.size());
+    const std::string item = faces.substr(at, comma - at);
+    int index = -1;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), index);
+    if (item.empty() || error != std::errc() || end != item.data() + item.size() || index < 0)
+      throw InputError("--faces must be all or face indices from 0 separated by commas (e.g. 0,2,5), not '" + faces + "'");
+    out.cad.faces.push_back(index);
+    at = comma + 1;
   }
-  NamedSurface named = load_surface(spec);
-  part.name = named.name;
-  part.built_in = named.built_in;
-  part.patch = std::move(named.patch);
+  return out;
+}
+
+Part load_part(const std::string& spec, const PartArgs& args, bool quiet) {
+  Part part = vcrf::load_part(spec, args.options());
+  if (!quiet)
+    for (const std::string& note : part.notes()) {
+      if (note.rfind("warning: ", 0) == 0)
+        std::cerr << "vcrf: warning: " << spec << ": " << note.substr(9) << "\n";
+      else
+        std::cerr << "vcrf: " << spec << ": " << note << "\n";
+    }
   return part;
 }
 
 std::unique_ptr<PartSurface> part_surface(const Part& part, double spacing_mm, const std::string& mesh_model) {
-  if (part.mesh && mesh_model == "smooth") return std::make_unique<SmoothedMeshSurface>(*part.mesh, spacing_mm);
-  if (part.mesh && mesh_model != "exact")
-    throw InputError("unknown --mesh-model '" + mesh_model + "' (known: exact, smooth)");
-  if (part.mesh) return std::make_unique<MeshSurface>(*part.mesh, spacing_mm);
-  return std::make_unique<PatchSurface>(*part.patch, spacing_mm);
+  return planner_surface(part, spacing_mm, mesh_model_from_string(mesh_model));
 }
 
 std::string read_text_file(const std::string& file, const std::string& what) {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "vcrf/bezier_patch.h"
 #include "vcrf/cutter.h"
-#include "vcrf/mesh_import.h"
+#include "vcrf/part.h"
+#include "vcrf/part_io.h"
 #include "vcrf/part_surface.h"
 #include "vcrf/triangle_mesh.h"
 
@@ -29,19 +29,20 @@ struct CutterArgs {
   [[nodiscard]] Cutter cutter() const;  // @throw InputError
 };
 
-/// A part named on the command line: a built-in surface, a Bézier JSON file or a mesh file.
-struct Part {
-  std::string name;
-  bool built_in = false;
-  std::optional<BezierPatch> patch;  ///< set for Bézier parts
-  std::optional<TriangleMesh> mesh;  ///< set for mesh parts
+/// How parts are read, as the command line gives it: mesh import options and --faces.
+struct PartArgs {
+  PartLoadOptions load;
+  std::string faces = "all";
+  /// @throw InputError for a --faces that is not "all" or a comma-separated list of indices from 0.
+  [[nodiscard]] PartLoadOptions options() const;
 };
 
-/// Adds --scale and --mesh-index.
-void add_mesh_options(po::options_description& desc, MeshImportOptions& options);
+/// Adds --scale, --mesh-index and --faces.
+void add_part_options(po::options_description& desc, PartArgs& args);
 
-/// Loads `spec`; prints the import's warnings to stderr unless `quiet`. @throw InputError
-[[nodiscard]] Part load_part(const std::string& spec, const MeshImportOptions& options, bool quiet);
+/// Loads `spec` (vcrf::load_part) and prints what was read (the part's notes) to stderr unless
+/// `quiet`. @throw InputError
+[[nodiscard]] Part load_part(const std::string& spec, const PartArgs& args, bool quiet);
 
 /// The part as the planner's surface, sampled `spacing_mm` apart; a mesh as itself (`mesh_model`
 /// "exact") or as the smooth surface it approximates ("smooth", docs/meshes.md). @throw InputError
@@ -55,10 +56,9 @@ void add_mesh_options(po::options_description& desc, MeshImportOptions& options)
 /// shortest_decimal() writes it.
 [[nodiscard]] po::typed_value<double>* decimal_value(double* target);
 
-/// The part's bounds, of which the default footprint covers the XY extent: a mesh's are those of its
-/// vertices (not of the samples that hit it, which stop short of a part's rounded edges), a patch's
-/// those of its surface.
-[[nodiscard]] Box3 part_bounds(const Part& part, const PartSurface& surface);
+/// The part's bounds, of which the default footprint covers the XY extent (Part::bounds: a mesh's
+/// vertices, a dense sampling of each face inside its trim).
+[[nodiscard]] inline const Box3& part_bounds(const Part& part) { return part.bounds(); }
 
 /// Warns on stderr (unless `quiet`) when the tool is wider than the part in both x and y: every
 /// position then rests on the part's rim or corners, which is rarely what was meant.

@@ -43,37 +43,24 @@ struct Placement {
       throw InputError("--with-translate must be three numbers X,Y,Z in mm, got '" + translate_text + "'");
     return t;
   }
-  [[nodiscard]] Vec3 apply(const Vec3& p) const {
-    const double a = rotate_z_deg * M_PI / 180, c = std::cos(a), s = std::sin(a);
-    const Vec3 q = scale * p;
-    return Vec3(c * q.x() - s * q.y(), s * q.x() + c * q.y(), q.z()) + translation();
-  }
 };
 
-/// `part` moved by `placement`: a mesh's vertices, a patch's control points (a Bézier patch is
-/// affine invariant, so moving its net moves the surface exactly).
-Part placed(Part part, const Placement& placement) {
+/// `part` moved by `placement` (vcrf::moved: exactly, whatever the part's kind).
+Part placed(const Part& part, const Placement& placement) {
   if (placement.identity()) return part;
   if (!(placement.scale > 0) || !std::isfinite(placement.scale) || !std::isfinite(placement.rotate_z_deg))
     throw InputError("--with-scale must be a positive number and --with-rotate-z a finite angle");
-  if (part.mesh)
-    for (Vec3& v : part.mesh->vertices) v = placement.apply(v);
-  if (part.patch) {
-    std::vector<std::vector<Vec3>> net(part.patch->degree_u() + 1);
-    for (int i = 0; i <= part.patch->degree_u(); ++i)
-      for (int j = 0; j <= part.patch->degree_v(); ++j) net[i].push_back(placement.apply(part.patch->control_point(i, j)));
-    part.patch = BezierPatch(std::move(net));
-  }
-  return part;
+  return moved(part, Similarity{placement.scale, placement.rotate_z_deg * M_PI / 180, placement.translation()});
 }
 
 /// Mean edge length of a mesh, mm (0 for a patch).
 double mean_edge(const Part& part) {
-  if (!part.mesh) return 0;
+  const TriangleMesh* mesh = part.mesh();
+  if (!mesh) return 0;
   double sum = 0;
   long n = 0;
-  for (const auto& t : part.mesh->triangles)
-    for (int k = 0; k < 3; ++k, ++n) sum += (part.mesh->vertices[t[k]] - part.mesh->vertices[t[(k + 1) % 3]]).norm();
+  for (const auto& t : mesh->triangles)
+    for (int k = 0; k < 3; ++k, ++n) sum += (mesh->vertices[t[k]] - mesh->vertices[t[(k + 1) % 3]]).norm();
   return n > 0 ? sum / n : 0;
 }
 
@@ -101,7 +88,7 @@ int run_compare(const std::vector<std::string>& args) {
   std::string reference_spec = "convex", csv_file;
   std::vector<std::string> others;
   CutterArgs cutter_args;
-  MeshImportOptions mesh_opt;
+  PartArgs part_args;
   PlanArgs plan_args;
   Placement placement;
   po::options_description desc("Options");
@@ -115,7 +102,7 @@ int run_compare(const std::vector<std::string>& args) {
        "then move the --with parts by X,Y,Z, mm")
       ("csv", po::value(&csv_file), "write the per-position differences to this CSV file")
       ("quiet,q", "no progress display on the terminal");
-  add_mesh_options(desc, mesh_opt);
+  add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
   add_plan_options(desc, plan_args);
   po::variables_map vm;
@@ -130,10 +117,10 @@ int run_compare(const std::vector<std::string>& args) {
     return [&](std::size_t done, std::size_t total) { display->update(done, total); };
   };
 
-  const Part reference = load_part(reference_spec, mesh_opt, false);
+  const Part reference = load_part(reference_spec, part_args, false);
   const auto reference_surface = part_surface(reference, plan_args.sample_spacing_mm, plan_args.mesh_model);
-  const auto footprint = resolve_footprint(vm, plan_args, reference.built_in, part_bounds(reference, *reference_surface));
-  warn_if_tool_larger(reference, part_bounds(reference, *reference_surface), cutter, false);
+  const auto footprint = resolve_footprint(vm, plan_args, reference.built_in(), part_bounds(reference));
+  warn_if_tool_larger(reference, part_bounds(reference), cutter, false);
   int name_width = 34;  // the input column fits the longest name
   for (const std::string& spec : others) name_width = std::max(name_width, static_cast<int>(spec.size()));
   const Toolpath ref_path = Planner(*reference_surface, cutter, plan_args.options).plan(footprint, {plan_args.threads, show(reference.name)});
@@ -146,7 +133,7 @@ int run_compare(const std::vector<std::string>& args) {
               "drop mean", "tilt max", "tilt mean", "tip max", "p1 max", "p2 max", "status", "order", "tip-o", "time s");
   double previous_edge = 0, previous_drop = 0, previous_tip = 0;
   for (const std::string& spec : others) {
-    const Part part = placed(load_part(spec, mesh_opt, false), placement);
+    const Part part = placed(load_part(spec, part_args, false), placement);
     const auto t0 = std::chrono::steady_clock::now();
     const auto surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
     const Toolpath path = Planner(*surface, cutter, plan_args.options).plan(footprint, {plan_args.threads, show(spec)});

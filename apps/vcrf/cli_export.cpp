@@ -35,7 +35,7 @@ Writes, each as DIR/NAME.vtk (VTK legacy PolyData, ParaView) and DIR/NAME.ply (A
 int run_export(const std::vector<std::string>& args) {
   std::string toolpath_file, surface_spec = "convex", out_dir;
   CutterArgs cutter_args;
-  MeshImportOptions mesh_opt;
+  PartArgs part_args;
   SimulateOptions sim;
   int glyph_every = 40, cells = 150;
   double axis_length = 30;
@@ -44,7 +44,7 @@ int run_export(const std::vector<std::string>& args) {
       ("toolpath", po::value(&toolpath_file)->required(), "toolpath file (CSV or JSON)")
       ("surface", po::value(&surface_spec)->default_value(surface_spec), "built-in surface name, Bézier JSON file, or mesh file")
       ("out-dir", po::value(&out_dir)->required(), "directory to write into (created if missing)");
-  add_mesh_options(desc, mesh_opt);
+  add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
   desc.add_options()
       ("glyph-every", po::value(&glyph_every)->default_value(glyph_every), "a tool glyph every N cut positions (0: none)")
@@ -63,7 +63,7 @@ int run_export(const std::vector<std::string>& args) {
   if (cells < 1 || cells > 4000) throw InputError("--cells must be 1 to 4000");
   if (!vm.count("no-map")) sim.validate();
   const Cutter cutter = cutter_args.cutter();
-  const Part part = load_part(surface_spec, mesh_opt, quiet);
+  const Part part = load_part(surface_spec, part_args, quiet);
   const Toolpath path = read_toolpath(toolpath_file);
   check_planned_cutter(path, cutter, toolpath_file);
   std::error_code ec;
@@ -80,8 +80,7 @@ int run_export(const std::vector<std::string>& args) {
   if (!vm.count("no-map")) {
     ProgressDisplay display("simulating", "rows", !quiet);
     const SimulateProgress progress = [&](std::size_t done, std::size_t total) { display.update(done, total); };
-    const SimulationReport r = part.mesh ? simulate_machining(path, *part.mesh, cutter, sim, progress)
-                                         : simulate_machining(path, *part.patch, cutter, sim, progress);
+    const SimulationReport r = simulate_machining(path, part, cutter, sim, progress);
     display.finish();
     views.emplace_back("height_map", height_map_view(r.map));
   }

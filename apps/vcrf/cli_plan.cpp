@@ -123,7 +123,7 @@ ToolpathProvenance plan_provenance(const Cutter& cutter, const std::string& surf
 int run_plan(const std::vector<std::string>& args) {
   std::string surface_spec = "convex", out = "toolpath.csv", format;
   CutterArgs cutter_args;
-  MeshImportOptions mesh_opt;
+  PartArgs part_args;
   PlanArgs plan_args;
   PostArgs post_args;
   po::options_description desc("Options");
@@ -131,7 +131,7 @@ int run_plan(const std::vector<std::string>& args) {
       ("surface", po::value(&surface_spec)->default_value(surface_spec),
        "built-in surface (convex, concave, saddle: the paper's Table 1), a Bézier JSON file "
        "(docs/file-formats.md) or a mesh file (STL, OBJ, PLY, OFF, 3MF, ...: any format assimp reads)");
-  add_mesh_options(desc, mesh_opt);
+  add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
   desc.add_options()
       ("out,o", po::value(&out)->default_value(out), "toolpath file to write (replaced atomically)")
@@ -151,13 +151,13 @@ int run_plan(const std::vector<std::string>& args) {
   const ToolpathFormat out_format = post ? ToolpathFormat::Csv : toolpath_format_from_string(format);
   prepare_post(vm, format, post_args);  // reads the machine file now: a bad one fails before planning
   settle_sample_spacing(vm, plan_args, cutter);
-  const Part part = load_part(surface_spec, mesh_opt, vm.count("quiet") > 0);
+  const Part part = load_part(surface_spec, part_args, vm.count("quiet") > 0);
   const std::unique_ptr<PartSurface> surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
   const bool positions_only = vm.count("positions-only") > 0;
-  const auto footprint = positions_only ? resolve_footprint(vm, plan_args, part.built_in, part_bounds(part, *surface))
+  const auto footprint = positions_only ? resolve_footprint(vm, plan_args, part.built_in(), part_bounds(part))
                                         : std::vector<FootprintPoint>{};
   const MotionOptions motion_options = positions_only ? MotionOptions{} : resolve_motion(vm, plan_args);
-  warn_if_tool_larger(part, part_bounds(part, *surface), cutter, vm.count("quiet") > 0);
+  warn_if_tool_larger(part, part_bounds(part), cutter, vm.count("quiet") > 0);
 
   const auto t0 = std::chrono::steady_clock::now();
   const Planner planner(*surface, cutter, plan_args.options);
@@ -173,7 +173,7 @@ int run_plan(const std::vector<std::string>& args) {
   if (post) post_outcome = write_post_output(path, cutter, format, post_args, out);
   else write_toolpath(path, out, out_format);
   print_post_outcome(post_outcome, "vcrf plan", vm.count("quiet") > 0, std::cout, std::cerr);
-  if (!vm.count("quiet")) print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out,
+  if (!vm.count("quiet")) print_summary(path, part.name(), cutter, seconds, resolve_thread_count(plan_args.threads), out,
                                            positions_only ? nullptr : &motion);
   if (!vm.count("quiet"))
     if (const auto* smooth = dynamic_cast<const SmoothedMeshSurface*>(surface.get()))

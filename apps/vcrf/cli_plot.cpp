@@ -63,7 +63,7 @@ void refuse_missing_passes(const Toolpath& path, const std::vector<int>& passes)
 int run_plot(const std::vector<std::string>& args) {
   std::string toolpath_file, surface_spec = "convex", out_dir, passes_text = "0,4";
   CutterArgs cutter_args;
-  MeshImportOptions mesh_opt;
+  PartArgs part_args;
   SimulateOptions sim;
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
@@ -71,7 +71,7 @@ int run_plot(const std::vector<std::string>& args) {
       ("surface", po::value(&surface_spec)->default_value(surface_spec), "built-in surface name, Bézier JSON file, or mesh file")
       ("out-dir", po::value(&out_dir)->required(), "directory for the PNG and CSV files (created if missing)")
       ("passes", po::value(&passes_text)->default_value(passes_text), "passes whose contacts are drawn, comma separated");
-  add_mesh_options(desc, mesh_opt);
+  add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
   desc.add_options()
       ("grid", decimal_value(&sim.grid_mm), "height map grid, mm")
@@ -84,7 +84,7 @@ int run_plot(const std::vector<std::string>& args) {
   const std::string script = find_plot_script();
   const std::string python = find_python_with_matplotlib();
   const Cutter cutter = cutter_args.cutter();
-  const Part part = load_part(surface_spec, mesh_opt, quiet);
+  const Part part = load_part(surface_spec, part_args, quiet);
   const Toolpath path = read_toolpath(toolpath_file);
   check_planned_cutter(path, cutter, toolpath_file);
   refuse_missing_passes(path, passes);
@@ -102,13 +102,12 @@ int run_plot(const std::vector<std::string>& args) {
   if (!vm.count("no-map")) {
     ProgressDisplay display("simulating", "rows", !quiet);
     const SimulateProgress progress = [&](std::size_t done, std::size_t total) { display.update(done, total); };
-    const SimulationReport r = part.mesh ? simulate_machining(path, *part.mesh, cutter, sim, progress)
-                                         : simulate_machining(path, *part.patch, cutter, sim, progress);
+    const SimulationReport r = simulate_machining(path, part, cutter, sim, progress);
     display.finish();
     map_file = (dir / "height_map.csv").string();
     write_height_map_csv(r.map, map_file);
   }
-  const std::string title = part.name + ", " + std::filesystem::path(toolpath_file).filename().string();
+  const std::string title = part.name() + ", " + std::filesystem::path(toolpath_file).filename().string();
   const int status = run_program(python, {script, (dir / "contacts.csv").string(), map_file, out_dir, title}, false);
   if (status != 0) throw InputError(python + " " + script + " failed with status " + std::to_string(status));
   if (!quiet)

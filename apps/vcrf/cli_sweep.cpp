@@ -71,13 +71,13 @@ struct LoadedPart {
 };
 
 /// Every surface of the grid, loaded once up front so that a bad name stops the sweep before any run.
-std::map<std::string, LoadedPart> load_parts(const SweepGrid& grid, const MeshImportOptions& mesh_opt,
+std::map<std::string, LoadedPart> load_parts(const SweepGrid& grid, const PartArgs& part_args,
                                              double spacing_mm, bool quiet) {
   std::map<std::string, LoadedPart> parts;
   for (const std::string& spec : grid.surfaces) {
     if (parts.count(spec)) continue;
     try {
-      Part part = load_part(spec, mesh_opt, quiet);
+      Part part = load_part(spec, part_args, quiet);
       auto surface = part_surface(part, spacing_mm);
       parts.emplace(spec, LoadedPart{std::move(part), std::move(surface)});
     } catch (const InputError& e) {
@@ -92,7 +92,7 @@ std::map<std::string, LoadedPart> load_parts(const SweepGrid& grid, const MeshIm
 int run_sweep(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "merge") return run_sweep_merge({args.begin() + 1, args.end()});
   std::string grid_file, shard_text = "0/1", out = "sweep.csv";
-  MeshImportOptions mesh_opt;
+  PartArgs part_args;
   SweepSettings settings;
   settings.verify.check_motion = false;  // the sweep compares the paper's positions: positions only, as before (issue 9)
   po::options_description desc("Options");
@@ -121,7 +121,7 @@ int run_sweep(const std::vector<std::string>& args) {
        "the verifier's largest accepted gouge and contact error, mm")
       ("verify-spacing", decimal_value(&settings.verify.sample_spacing_mm),
        "the verifier's dense sample spacing, mm");
-  add_mesh_options(desc, mesh_opt);
+  add_part_options(desc, part_args);
   desc.add_options()("quiet,q", "print nothing but errors");
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
@@ -132,8 +132,8 @@ int run_sweep(const std::vector<std::string>& args) {
   const SweepGrid grid = grid_from(vm, grid_file);
   const std::vector<SweepRun> all_runs = expand_sweep_grid(grid);
   const std::vector<SweepRun> runs = runs_in_shard(all_runs, shard);
-  const auto parts = load_parts(grid, mesh_opt, settings.sample_spacing_mm, quiet);
-  const SweepIdentity sweep{static_cast<int>(all_runs.size()), sweep_grid_id(grid, shared_settings(vm, settings, mesh_opt))};
+  const auto parts = load_parts(grid, part_args, settings.sample_spacing_mm, quiet);
+  const SweepIdentity sweep{static_cast<int>(all_runs.size()), sweep_grid_id(grid, shared_settings(vm, settings, part_args.load.mesh))};
 
   const auto t0 = std::chrono::steady_clock::now();
   std::string csv = sweep_csv_header() + "\n";

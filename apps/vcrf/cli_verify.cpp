@@ -50,7 +50,7 @@ MapExtreme covered_gouge(const HeightMap& map) {
 int run_verify(const std::vector<std::string>& args) {
   std::string toolpath_file, surface_spec = "convex", map_file;
   CutterArgs cutter_args;
-  MeshImportOptions mesh_opt;
+  PartArgs part_args;
   VerifyOptions opt;
   std::string contact_tolerance_text = shortest_decimal(opt.contact_tolerance_mm);
   SimulateOptions sim;
@@ -59,7 +59,7 @@ int run_verify(const std::vector<std::string>& args) {
       ("toolpath", po::value(&toolpath_file)->required(), "toolpath file (CSV or JSON) to check")
       ("surface", po::value(&surface_spec)->default_value(surface_spec),
        "built-in surface name, Bézier JSON file, or mesh file (checked on its triangles)");
-  add_mesh_options(desc, mesh_opt);
+  add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
   desc.add_options()
       ("tolerance", decimal_value(&opt.tolerance_mm), "largest gouge and contact error accepted, mm")
@@ -79,7 +79,7 @@ int run_verify(const std::vector<std::string>& args) {
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const bool quiet = vm.count("quiet") > 0;
   const Cutter cutter = cutter_args.cutter();
-  const Part part = load_part(surface_spec, mesh_opt, quiet);
+  const Part part = load_part(surface_spec, part_args, quiet);
   std::string contact_note;
   opt.contact_tolerance_mm = contact_tolerance(contact_tolerance_text, part, opt.tolerance_mm, contact_note);
   const Toolpath path = read_toolpath(toolpath_file);
@@ -88,15 +88,14 @@ int run_verify(const std::vector<std::string>& args) {
   ProgressDisplay verifying("verifying", opt.check_motion ? "rows and moves" : "positions", !quiet);
   opt.progress = [&](std::size_t done, std::size_t total) { verifying.update(done, total); };
   const VerifyReport report =
-      part.mesh ? verify_toolpath(path, *part.mesh, cutter, opt) : verify_toolpath(path, *part.patch, cutter, opt);
+      verify_toolpath(path, part, cutter, opt);
   verifying.finish();
   bool passed = report.passed;
   std::string simulation_text;
   if (vm.count("simulate") || !map_file.empty()) {
     ProgressDisplay display("simulating", "rows", !quiet);
     const SimulateProgress progress = [&](std::size_t done, std::size_t total) { display.update(done, total); };
-    const SimulationReport simulated = part.mesh ? simulate_machining(path, *part.mesh, cutter, sim, progress)
-                                                 : simulate_machining(path, *part.patch, cutter, sim, progress);
+    const SimulationReport simulated = simulate_machining(path, part, cutter, sim, progress);
     display.finish();
     if (!map_file.empty()) write_height_map_csv(simulated.map, map_file);
     simulation_text = format_simulation_report(simulated, sim);

@@ -43,7 +43,7 @@ SweepOutcome run_sweep_case(const SweepRun& run, const Part& part, const PartSur
   plan_args.footprint.side_step = run.side_step;
   plan_args.footprint.forward_step = run.forward_step;
   plan_args.threads = settings.threads;
-  const auto footprint = resolve_footprint(vm, plan_args, part.built_in, part_bounds(part, surface));
+  const auto footprint = resolve_footprint(vm, plan_args, part.built_in(), part_bounds(part));
 
   SweepOutcome out;
   out.threads = resolve_thread_count(settings.threads);
@@ -56,8 +56,7 @@ SweepOutcome run_sweep_case(const SweepRun& run, const Part& part, const PartSur
   count_positions(path, out);
 
   const auto t1 = std::chrono::steady_clock::now();
-  const VerifyReport report = part.mesh ? verify_toolpath(path, *part.mesh, run.cutter, settings.verify)
-                                        : verify_toolpath(path, *part.patch, run.cutter, settings.verify);
+  const VerifyReport report = verify_toolpath(path, part, run.cutter, settings.verify);
   out.verify_seconds = seconds_since(t1);
   out.checked = report.checked > 0;
   out.worst_gouge_mm = report.worst_gouge_mm;

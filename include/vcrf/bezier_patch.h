@@ -37,6 +37,9 @@ class BezierPatch final : public Face {
   [[nodiscard]] SurfaceJet jet(const Vec2& uv) const override { return jet(uv.x(), uv.y()); }
   /// dS/du is a Bézier patch with net m (P_{i+1,j} - P_ij): |S_u| <= m max |P_{i+1,j} - P_ij|.
   [[nodiscard]] Vec2 speed_bound() const override;
+  /// The longest control polygon along u and along v (an iso-curve is no longer than its control
+  /// polygon, and each of its control points is a convex combination of the net's).
+  [[nodiscard]] Vec2 iso_length_bound() const override;
   [[nodiscard]] Box3 hull_box() const override { return control_box(); }
   [[nodiscard]] std::string_view kind() const override { return "bezier"; }
 

@@ -30,6 +30,13 @@ class Face {
   /// sampled: sample grids derive their guaranteed spacing from them).
   [[nodiscard]] virtual Vec2 speed_bound() const = 0;
 
+  /// Upper bounds of the length of any iso-curve along u (v fixed) and along v, mm: the density of
+  /// the planner's sample grid. By default from speed_bound() over the rectangle; kinds with a control
+  /// net bound it by its polygons.
+  [[nodiscard]] virtual Vec2 iso_length_bound() const {
+    return speed_bound().cwiseProduct(param_hi() - param_lo());
+  }
+
   /// A box that contains the whole face (the control net's box, by the convex hull property).
   [[nodiscard]] virtual Box3 hull_box() const = 0;
 

@@ -22,15 +22,18 @@ class MeshSurface final : public PartSurface {
 
   [[nodiscard]] const SampleSet& samples() const override { return samples_; }
   [[nodiscard]] Box3 bounds() const override { return bounds_; }
-  [[nodiscard]] ParamDomain domain() const override { return domain_; }
+  /// One face, parametrised by (x, y).
+  [[nodiscard]] ParamDomain domain(int) const override { return domain_; }
+  [[nodiscard]] ParamDomain domain() const { return domain_; }
   /// The highest point of the mesh above (x, y); z = -infinity where there is none (a hole, or off
   /// the mesh), which every planner cost treats as no surface. Thread-safe; its cost depends on the
   /// number of triangles in one bucket of the grid, not on the size of the mesh.
-  [[nodiscard]] Vec3 point(const Vec2& xy) const override;
+  [[nodiscard]] Vec3 point(const Vec2& xy) const;
+  [[nodiscard]] Vec3 point(int, const Vec2& xy) const override { return point(xy); }
   /// point(xy)'s height where there is one.
   [[nodiscard]] std::optional<double> height_at(const Vec2& xy) const override;
   /// Meshes are not smooth: the planner takes P's limit from the rays.
-  [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2&) const override { return std::nullopt; }
+  [[nodiscard]] std::optional<LocalShape> local_shape(int, const Vec2&) const override { return std::nullopt; }
 
   /// Descends over the triangles near `at`: every vertex, the minimum along every edge and inside every
   /// facet within about one edge length, moving to the best and repeating until nothing improves. Each

@@ -67,4 +67,19 @@ class Part {
   std::vector<std::string> notes_;
 };
 
+/// p' = scale Rz(rotate_z) p + translation: a placement that keeps a part machinable from above.
+struct Similarity {
+  double scale = 1;
+  double rotate_z_rad = 0;
+  Vec3 translation = Vec3::Zero();
+  /// The linear part applied to a vector (a derivative).
+  [[nodiscard]] Vec3 linear(const Vec3& v) const;
+  [[nodiscard]] Vec3 apply(const Vec3& p) const { return linear(p) + translation; }
+};
+
+/// `part` moved by `placement`: a mesh's vertices, each face's surface (its parameters, hence its trim,
+/// unchanged). @throw InputError for a scale that is not positive and finite or a non-finite angle or
+/// translation.
+[[nodiscard]] Part moved(const Part& part, const Similarity& placement);
+
 }  // namespace vcrf

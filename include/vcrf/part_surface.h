@@ -1,5 +1,5 @@
-// What the planner needs from a part surface, written down once. Parametric patches are one model of
-// this contract; meshes are the next.
+// What the planner needs from a part surface, written down once. A part of parametric faces is one
+// model of this contract (each face its own parameters), a mesh another (one face, parametrised by XY).
 #pragma once
 
 #include <functional>
@@ -13,8 +13,9 @@ namespace vcrf {
 /// A point on the exact surface and where it came from.
 struct SurfacePoint {
   Vec3 p{0, 0, 0};
-  Vec2 param{0, 0};
-  bool on_boundary = false;  ///< on the edge of the surface's domain
+  Vec2 param{0, 0};          ///< in face `face`'s parameters
+  bool on_boundary = false;  ///< on the part's edge (where the surface ends, not where faces meet)
+  int face = 0;              ///< which face of the part (0 for a surface of one face)
 };
 
 /// The 2-D parameter domain of a surface and the size of one cell of its sample grid.
@@ -36,25 +37,46 @@ struct LocalShape {
 /// Cost of a surface point for a local search; +infinity marks points that are not admissible.
 using PointCost = std::function<double(const Vec3&)>;
 
-/// The contract: samples to fire rays from, and the exact surface behind them, parametrised over a
-/// 2-D domain so that the planner can refine around any sample.
+/// The contract: samples to fire rays from, and the exact surface behind them: one or more faces, each
+/// parametrised over a 2-D domain, so that the planner can refine around any sample in its face.
 class PartSurface {
  public:
   virtual ~PartSurface() = default;
 
   [[nodiscard]] virtual const SampleSet& samples() const = 0;
   [[nodiscard]] virtual Box3 bounds() const = 0;
-  [[nodiscard]] virtual ParamDomain domain() const = 0;
+  /// Number of faces; samples().face_of(k) and SurfacePoint::face index them.
+  [[nodiscard]] virtual int face_count() const { return 1; }
+  /// The parameter domain of one face.
+  [[nodiscard]] virtual ParamDomain domain(int face) const = 0;
 
   /// Height of the part's upper envelope above (x, y); none where no part lies under the point (off
   /// its outline, or in a hole). Thread-safe. The motion layer reads the part's outline from it.
   [[nodiscard]] virtual std::optional<double> height_at(const Vec2& xy) const = 0;
 
-  /// Point at a parameter inside the domain (samples().params[k] gives samples().points[k]).
-  [[nodiscard]] virtual Vec3 point(const Vec2& param) const = 0;
+  /// Point at a parameter inside a face's domain (samples().params[k] on face samples().face_of(k) gives
+  /// samples().points[k]).
+  [[nodiscard]] virtual Vec3 point(int face, const Vec2& param) const = 0;
 
-  /// Shape at a parameter, where the surface is smooth there.
-  [[nodiscard]] virtual std::optional<LocalShape> local_shape(const Vec2& param) const = 0;
+  /// Whether a parameter inside the face's domain belongs to the part (a trimmed face's trim); a
+  /// search treats the others as not admissible.
+  [[nodiscard]] virtual bool admits(int face, const Vec2& param) const {
+    (void)face, (void)param;
+    return true;
+  }
+
+  /// Whether a parameter lies on the part's edge: the edge of its face's domain or trim that no other
+  /// face continues.
+  [[nodiscard]] virtual bool on_edge(int face, const Vec2& param) const;
+
+  /// Shape at a parameter, where the surface is smooth there (on an edge two faces share, only where
+  /// both give the same shape).
+  [[nodiscard]] virtual std::optional<LocalShape> local_shape(int face, const Vec2& param) const = 0;
+
+  /// The surface point of a face parameter, with its edge flag.
+  [[nodiscard]] SurfacePoint at(int face, const Vec2& param) const {
+    return SurfacePoint{point(face, param), param, on_edge(face, param), face};
+  }
 
   /// Where a cost is not smooth (on a mesh its minima sit on facets, edges or vertices, and a search in
   /// the parameters stalls on creases), improves a local search's result `at` on the surface's own

@@ -1,9 +1,12 @@
-// A Bézier patch as a part surface: sampled on a uniform parameter grid, refined in (u, v).
+// A part of parametric faces as the planner's surface: each face sampled on its own parameter grid
+// (inside its trim), the samples of all faces in one set, refinement in each face's (u, v).
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "vcrf/bezier_patch.h"
+#include "vcrf/part.h"
 #include "vcrf/part_surface.h"
 
 namespace vcrf {
@@ -12,29 +15,43 @@ class FaceXYInverse;
 
 class PatchSurface final : public PartSurface {
  public:
-  /// Samples the patch on a (u, v) grid whose spacing on the surface is about `spacing_mm`.
-  /// @throw InputError if the spacing is not a positive finite number or the patch is degenerate.
+  /// Samples every face on a (u, v) grid whose spacing on the surface is about `spacing_mm`, keeps the
+  /// grid points inside the face's trim and adds points along the trimming loops at that spacing.
+  /// @throw InputError if the spacing is not a positive finite number, there are no faces, a face is
+  /// degenerate or the samples would be too many.
+  PatchSurface(std::vector<PartFace> faces, double spacing_mm);
+  /// One Bézier patch.
   PatchSurface(BezierPatch patch, double spacing_mm);
   ~PatchSurface() override;
   PatchSurface(PatchSurface&&) noexcept;
 
   [[nodiscard]] const SampleSet& samples() const override { return samples_; }
   [[nodiscard]] Box3 bounds() const override { return bounds_; }
-  [[nodiscard]] ParamDomain domain() const override { return domain_; }
-  /// The patch's point above (x, y), by Newton's method on x(u, v), y(u, v) (a patch folding over
-  /// itself in XY gives one of its sheets).
+  [[nodiscard]] int face_count() const override { return static_cast<int>(faces_.size()); }
+  [[nodiscard]] ParamDomain domain(int face) const override { return domains_[face]; }
+  /// The highest face point above (x, y) (the upper envelope of the faces), each face inverted by
+  /// Newton's method on x(u, v), y(u, v) (a face folding over itself in XY gives one of its sheets).
   [[nodiscard]] std::optional<double> height_at(const Vec2& xy) const override;
-  [[nodiscard]] Vec3 point(const Vec2& param) const override { return patch_.point(param.x(), param.y()); }
-  [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2& param) const override;
+  [[nodiscard]] Vec3 point(int face, const Vec2& param) const override { return faces_[face].surface->point(param); }
+  [[nodiscard]] bool admits(int face, const Vec2& param) const override;
+  [[nodiscard]] bool on_edge(int face, const Vec2& param) const override;
+  [[nodiscard]] std::optional<LocalShape> local_shape(int face, const Vec2& param) const override;
 
-  [[nodiscard]] const BezierPatch& patch() const { return patch_; }
+  [[nodiscard]] const std::vector<PartFace>& faces() const { return faces_; }
 
  private:
-  BezierPatch patch_;
-  std::unique_ptr<FaceXYInverse> xy_inverse_;
+  /// Where another face continues face `face` at its edge point `p`: that face and its parameter.
+  [[nodiscard]] std::optional<std::pair<int, Vec2>> continuation(int face, const Vec3& p) const;
+  [[nodiscard]] bool on_face_edge(int face, const Vec2& param) const;
+  [[nodiscard]] std::optional<LocalShape> own_shape(int face, const Vec2& param) const;
+  void sample_face(int face, double spacing_mm);
+
+  std::vector<PartFace> faces_;
+  std::vector<std::unique_ptr<FaceXYInverse>> xy_inverses_;
+  std::vector<ParamDomain> domains_;
+  std::vector<Box3> hull_boxes_;
   SampleSet samples_;
   Box3 bounds_;
-  ParamDomain domain_;
 };
 
 }  // namespace vcrf

@@ -22,14 +22,16 @@ class SmoothedMeshSurface final : public PartSurface {
 
   [[nodiscard]] const SampleSet& samples() const override { return samples_; }
   [[nodiscard]] Box3 bounds() const override { return bounds_; }
-  [[nodiscard]] ParamDomain domain() const override { return exact_.domain(); }
+  [[nodiscard]] ParamDomain domain(int) const override { return exact_.domain(); }
   /// The blend of the quadrics of the triangle under (x, y); the mesh's own point where that triangle
   /// is vertical or has a vertex without a fit; z = -infinity off the mesh.
-  [[nodiscard]] Vec3 point(const Vec2& xy) const override;
+  [[nodiscard]] Vec3 point(const Vec2& xy) const;
+  [[nodiscard]] Vec3 point(int, const Vec2& xy) const override { return point(xy); }
   /// The mesh's own height (the part itself, not its smooth model): where the part is.
   [[nodiscard]] std::optional<double> height_at(const Vec2& xy) const override { return exact_.height_at(xy); }
   /// The blend's derivatives, where point() uses it.
-  [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2& xy) const override;
+  [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2& xy) const;
+  [[nodiscard]] std::optional<LocalShape> local_shape(int, const Vec2& xy) const override { return local_shape(xy); }
   [[nodiscard]] const PartSurface* clearance_surface() const override { return &exact_; }
 
   [[nodiscard]] const MeshSurface& exact() const { return exact_; }

@@ -66,10 +66,10 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
     // whose insides can hold a higher touch than the samples around them) is examined.
     const double around = kAroundSpacings * samples.spacing_mm;
     for (int id : starts) {
-      const SurfacePoint sample{samples.points[id], samples.params[id], false};
+      const SurfacePoint sample{samples.points[id], samples.params[id], false, samples.face_of(id)};
       SurfacePoint from = sample;
       if (refinement == AxialRefinement::InParametersThenOnElements) {
-        const SurfaceSearchResult r = search_in_parameters(exact.surface, sample.param, cost, stop_mm, kTouchSettle);
+        const SurfaceSearchResult r = search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, kTouchSettle);
         if (frame.touch(cutter, r.at.p) > frame.touch(cutter, sample.p)) from = r.at;
       }
       const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm);
@@ -91,7 +91,7 @@ SurfacePoint closest_along_axis(const PartSurface& exact, const Cutter& cutter, 
   const ToolFrame frame(cutter, pos);
   const PointCost cost = [&](const Vec3& s) { return -frame.touch(cutter, s); };
   SurfacePoint start = near;
-  start.p = exact.point(near.param);
+  start.p = exact.point(near.face, near.param);
   return exact.polish(start, cost, stop_mm);
 }
 

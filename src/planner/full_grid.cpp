@@ -24,6 +24,7 @@ constexpr double kNearPSteps = 2;
 /// A rectangle of the parameter grid: points lo + (i, j) * step, 0 <= i < n_u, 0 <= j < n_v, the last
 /// row and column on the rectangle's far edges (a contact on the patch's edge is on the grid).
 struct ParamGrid {
+  int face = 0;
   Vec2 lo, hi, step;
   int n_u = 0, n_v = 0;
   [[nodiscard]] Vec2 at(int i, int j) const {
@@ -31,28 +32,49 @@ struct ParamGrid {
   }
 };
 
-/// The grid over the parameter rectangle holding the shadow of radius `radius` about `centre`: the
-/// rectangle of the coarse samples in the shadow, one sample cell wider on each side, clamped to the
-/// domain. Empty when no sample lies in the shadow.
-ParamGrid shadow_grid(const PartSurface& surface, const ShadowIndex& index, const Vec2& centre, double radius,
-                      double spacing_mm, std::vector<int>& ids) {
-  const ParamDomain d = surface.domain();
-  index.samples_within(centre, radius + surface.samples().spacing_mm, ids);
-  ParamGrid g;
-  if (ids.empty()) return g;
-  Vec2 lo = surface.samples().params[ids[0]], hi = lo;
+/// The grids over the parameter rectangles holding the shadow of radius `radius` about `centre`, one
+/// per face with samples there: the rectangle of the face's coarse samples in the shadow, one sample
+/// cell wider on each side, clamped to the face's domain. Empty when no sample lies in the shadow.
+std::vector<ParamGrid> shadow_grids(const PartSurface& surface, const ShadowIndex& index, const Vec2& centre,
+                                    double radius, double spacing_mm, std::vector<int>& ids) {
+  const SampleSet& samples = surface.samples();
+  index.samples_within(centre, radius + samples.spacing_mm, ids);
+  std::vector<ParamGrid> grids;
   for (int id : ids) {
-    lo = lo.cwiseMin(surface.samples().params[id]);
-    hi = hi.cwiseMax(surface.samples().params[id]);
+    const int face = samples.face_of(id);
+    auto g = std::find_if(grids.begin(), grids.end(), [&](const ParamGrid& x) { return x.face == face; });
+    if (g == grids.end()) {
+      grids.push_back(ParamGrid{face, samples.params[id], samples.params[id], Vec2::Zero(), 0, 0});
+    } else {
+      g->lo = g->lo.cwiseMin(samples.params[id]);
+      g->hi = g->hi.cwiseMax(samples.params[id]);
+    }
   }
-  lo = (lo - d.cell).cwiseMax(d.lo);
-  hi = (hi + d.cell).cwiseMin(d.hi);
-  // One cell step moves at most cell_mm on the surface, so this step moves at most spacing_mm.
-  g.step = d.cell * (spacing_mm / d.cell_mm);
-  g.lo = lo, g.hi = hi;
-  g.n_u = 1 + static_cast<int>(std::ceil((hi.x() - lo.x()) / g.step.x()));
-  g.n_v = 1 + static_cast<int>(std::ceil((hi.y() - lo.y()) / g.step.y()));
-  return g;
+  for (ParamGrid& g : grids) {
+    const ParamDomain d = surface.domain(g.face);
+    g.lo = (g.lo - d.cell).cwiseMax(d.lo);
+    g.hi = (g.hi + d.cell).cwiseMin(d.hi);
+    // One cell step moves at most cell_mm on the surface, so this step moves at most spacing_mm.
+    g.step = d.cell * (spacing_mm / d.cell_mm);
+    g.n_u = 1 + static_cast<int>(std::ceil((g.hi.x() - g.lo.x()) / g.step.x()));
+    g.n_v = 1 + static_cast<int>(std::ceil((g.hi.y() - g.lo.y()) / g.step.y()));
+  }
+  return grids;
+}
+
+/// Calls visit(point) for every grid point of `grids` that belongs to the part; returns how many.
+template <class Visit>
+int for_each_grid_point(const PartSurface& surface, const std::vector<ParamGrid>& grids, Visit&& visit) {
+  int count = 0;
+  for (const ParamGrid& g : grids)
+    for (int i = 0; i < g.n_u; ++i)
+      for (int j = 0; j < g.n_v; ++j) {
+        const Vec2 uv = g.at(i, j);
+        if (!surface.admits(g.face, uv)) continue;
+        ++count;
+        visit(surface.point(g.face, uv));
+      }
+  return count;
 }
 
 }  // namespace
@@ -77,17 +99,12 @@ PositionReport plan_full_grid(const PartSurface& surface, const ShadowIndex& ind
 
   // 1. Vertical rays from every grid point in the shadow; the highest touch is the drop.
   const double shadow = cutter.ro + cutter.ri;
-  const ParamGrid drop_grid = shadow_grid(surface, index, xy, shadow, h, ids);
   double centre_z = -kInf;
   Vec3 p;
-  for (int i = 0; i < drop_grid.n_u; ++i) {
-    for (int j = 0; j < drop_grid.n_v; ++j) {
-      const Vec3 s = surface.point(drop_grid.at(i, j));
-      const double z = touch_height(cutter, (s.head<2>() - xy).norm(), s.z());
-      if (z > centre_z) centre_z = z, p = s;
-    }
-  }
-  report.drop_samples = drop_grid.n_u * drop_grid.n_v;
+  report.drop_samples = for_each_grid_point(surface, shadow_grids(surface, index, xy, shadow, h, ids), [&](const Vec3& s) {
+    const double z = touch_height(cutter, (s.head<2>() - xy).norm(), s.z());
+    if (z > centre_z) centre_z = z, p = s;
+  });
   if (!place_dropped_tool(cutter, xy, centre_z, p, surface.bounds().max.z(), opt.lift_clearance_mm, pos))
     return report;
   const std::optional<PivotFrame> frame = pivot_frame(cutter, xy, centre_z, p);
@@ -97,20 +114,17 @@ PositionReport plan_full_grid(const PartSurface& surface, const ShadowIndex& ind
   }
 
   // 2. Circular rays from every grid point the turning tool can reach; the smallest turn in each sense.
-  const ParamGrid turn_grid = shadow_grid(surface, index, frame->origin.head<2>(), 2 * cutter.ro + cutter.ri, h, ids);
+  const std::vector<ParamGrid> turn_grids =
+      shadow_grids(surface, index, frame->origin.head<2>(), 2 * cutter.ro + cutter.ri, h, ids);
   double best[2] = {kInf, kInf};
   Vec3 q[2];
   const double max_tilt = opt.max_tilt_deg * kDeg;
-  for (int i = 0; i < turn_grid.n_u; ++i) {
-    for (int j = 0; j < turn_grid.n_v; ++j) {
-      const Vec3 s = surface.point(turn_grid.at(i, j));
-      if ((s - p).squaredNorm() < kExclusion * kExclusion) continue;
-      const CircularRayHit hit = fire_circular_ray(cutter, frame->local(s));
-      if (hit.positive < best[0] && hit.positive <= max_tilt) best[0] = hit.positive, q[0] = s;
-      if (hit.negative < best[1] && hit.negative <= max_tilt) best[1] = hit.negative, q[1] = s;
-    }
-  }
-  report.circular_samples = turn_grid.n_u * turn_grid.n_v;
+  report.circular_samples = for_each_grid_point(surface, turn_grids, [&](const Vec3& s) {
+    if ((s - p).squaredNorm() < kExclusion * kExclusion) return;
+    const CircularRayHit hit = fire_circular_ray(cutter, frame->local(s));
+    if (hit.positive < best[0] && hit.positive <= max_tilt) best[0] = hit.positive, q[0] = s;
+    if (hit.negative < best[1] && hit.negative <= max_tilt) best[1] = hit.negative, q[1] = s;
+  });
 
   // 3. The same choice as the refined strategy: two contacts first, then the smaller turn.
   int chosen = -1;

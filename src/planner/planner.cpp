@@ -188,16 +188,23 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   // on distinct basins; ends in P's neighbourhood do not count, P's cone spans many basins' starts.
   std::vector<Vec3> ends;
   // P's neighbourhood is scanned on a polar grid of its own, whatever the samples there say.
-  std::vector<std::pair<Vec2, bool>> from_list;  // (parameter, start in polar coordinates about P)
+  struct Start {
+    int face;
+    Vec2 param;
+    bool polar;  // in polar coordinates about P (P's face only)
+  };
+  std::vector<Start> from_list;
   const PolarGrid grid = smooth_at_p ? kPolarSmooth : kPolarRough;
   for (const Vec2& uv : polar_starts(surface, p, cost_fn, kNearP, polar_zone_mm, grid.radii, grid.angles, grid.starts))
-    from_list.emplace_back(uv, true);
-  for (int start : starts(work, kStartsOffered * opt.starts_per_search))
-    from_list.emplace_back(samples.params[start], (samples.points[start] - p.p).norm() < polar_zone_mm);
+    from_list.push_back({p.face, uv, true});
+  for (int start : starts(work, kStartsOffered * opt.starts_per_search)) {
+    const int face = samples.face_of(start);
+    from_list.push_back({face, samples.params[start], face == p.face && (samples.points[start] - p.p).norm() < polar_zone_mm});
+  }
   int searches = 0;
-  for (const auto& [from, polar] : from_list) {
+  for (const auto& [face, from, polar] : from_list) {
     if (searches == opt.starts_per_search + grid.starts) break;
-    const Vec3 s0 = surface.point(from);
+    const Vec3 s0 = surface.point(face, from);
     if (std::any_of(ends.begin(), ends.end(), [&](const Vec3& e) { return (e - s0).norm() < samples.spacing_mm; })) continue;
     ++searches;
     // Searches near P run about P, in polar coordinates; one that leaves that zone, or enters it,
@@ -208,15 +215,18 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
       return smooth_at_p ? search_around(surface, p, at, cost_fn, kNearP, polar_zone_mm, step_stop_mm, tilt_settle, true)
                          : search_around(surface, p, at, cost_fn, kExclusion, polar_zone_mm, step_stop_mm, tilt_settle);
     };
-    SurfaceSearchResult r = polar ? around_p(from)
-                                  : search_in_parameters(surface, from, cost_fn, step_stop_mm, tilt_settle, p.p, polar_zone_mm);
+    SurfaceSearchResult r =
+        polar ? around_p(from)
+              : search_in_parameters(surface, face, from, cost_fn, step_stop_mm, tilt_settle, p.p, polar_zone_mm);
     out.evaluations += r.evaluations;
     if (r.entered_zone) {
-      r = around_p(r.at.param);
+      // On P's face the search carries on about P; on a neighbouring face, in that face's parameters.
+      r = r.at.face == p.face ? around_p(r.at.param)
+                              : search_in_parameters(surface, r.at.face, r.at.param, cost_fn, step_stop_mm, tilt_settle);
       out.evaluations += r.evaluations;
     }
     if (r.reached_outer) {
-      r = search_in_parameters(surface, r.at.param, cost_fn, step_stop_mm, tilt_settle);
+      r = search_in_parameters(surface, r.at.face, r.at.param, cost_fn, step_stop_mm, tilt_settle);
       out.evaluations += r.evaluations;
     }
     if (!r.reached_centre) {
@@ -238,7 +248,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     const Vec3& q = samples.points[work.ids[k]];
     if (work.cost[k] < out.separate && (q - p.p).norm() >= kNearP) {
       out.separate = work.cost[k];
-      out.q = SurfacePoint{q, samples.params[work.ids[k]], false};
+      out.q = SurfacePoint{q, samples.params[work.ids[k]], false, samples.face_of(work.ids[k])};
     }
   }
   return out;
@@ -323,7 +333,8 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   double centre_z = -kInf;
   SurfacePoint p;
   for (int start : starts(work, opt.starts_per_search)) {
-    SurfaceSearchResult r = search_in_parameters(surface, samples.params[start], drop_cost, step_stop_mm, kDropSettle);
+    SurfaceSearchResult r =
+        search_in_parameters(surface, samples.face_of(start), samples.params[start], drop_cost, step_stop_mm, kDropSettle);
     report.evaluations += r.evaluations;
     r.at = surface.polish(r.at, drop_cost, step_stop_mm);
     r.value = drop_cost(r.at.p);
@@ -349,7 +360,7 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   LocalTiltLimit limit{kInf, kInf};
   bool smooth_at_p = false;
   const Vec3 inward = (frame.origin - p.p) / cutter.ri;
-  const std::optional<LocalShape> shape = p.on_boundary ? std::nullopt : surface.local_shape(p.param);
+  const std::optional<LocalShape> shape = p.on_boundary ? std::nullopt : surface.local_shape(p.face, p.param);
   constexpr double kTangent = 1e-4;  // radians between surface and tool normals that still count as tangent
   if (shape && std::abs(shape->normal.dot(inward)) > std::cos(kTangent)) {
     smooth_at_p = true;

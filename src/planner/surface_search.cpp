@@ -3,25 +3,26 @@
 #include <cmath>
 #include <numbers>
 #include <algorithm>
+#include <limits>
 
 #include "planner/local_search.h"
 
 namespace vcrf {
 namespace {
 
-constexpr double kOnEdge = 1e-12;  // parameter distance that counts as on the domain's edge
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-SurfacePoint surface_point(const PartSurface& surface, const ParamDomain& d, const Vec2& param) {
-  const bool edge = ((param - d.lo).array() < kOnEdge).any() || ((d.hi - param).array() < kOnEdge).any();
-  return {surface.point(param), param, edge};
+/// The cost of a face parameter: +infinity where the face's trim leaves the parameter out.
+double cost_at(const PartSurface& surface, int face, const Vec2& uv, const PointCost& cost) {
+  return surface.admits(face, uv) ? cost(surface.point(face, uv)) : kInf;
 }
 
 }  // namespace
 
-SurfaceSearchResult search_in_parameters(const PartSurface& surface, const Vec2& start, const PointCost& cost,
+SurfaceSearchResult search_in_parameters(const PartSurface& surface, int face, const Vec2& start, const PointCost& cost,
                                          double stop_mm, double value_tolerance, const Vec3& zone_centre,
                                          double zone_radius_mm) {
-  const ParamDomain d = surface.domain();
+  const ParamDomain d = surface.domain(face);
   LocalSearchOptions opt;
   opt.lo = d.lo;
   opt.hi = d.hi;
@@ -30,12 +31,12 @@ SurfaceSearchResult search_in_parameters(const PartSurface& surface, const Vec2&
   opt.value_tolerance = value_tolerance;
   if (zone_radius_mm > 0) {
     opt.abort_at = [&](const Vec2& uv) {
-      return (surface.point(uv) - zone_centre).squaredNorm() < zone_radius_mm * zone_radius_mm;
+      return (surface.point(face, uv) - zone_centre).squaredNorm() < zone_radius_mm * zone_radius_mm;
     };
   }
-  const LocalSearchResult r = local_minimize([&](const Vec2& uv) { return cost(surface.point(uv)); }, start, opt);
+  const LocalSearchResult r = local_minimize([&](const Vec2& uv) { return cost_at(surface, face, uv, cost); }, start, opt);
   SurfaceSearchResult out;
-  out.at = surface_point(surface, d, r.x);
+  out.at = surface.at(face, r.x);
   out.value = r.value;
   out.evaluations = r.evaluations;
   out.entered_zone = r.aborted;
@@ -54,7 +55,7 @@ Vec2 polar_param(const ParamDomain& d, const SurfacePoint& centre, double tau, d
 
 std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& centre, const PointCost& cost,
                                double r_min_mm, double r_max_mm, int radii, int angles, int count) {
-  const ParamDomain d = surface.domain();
+  const ParamDomain d = surface.domain(centre.face);
   const double tau_min = std::log(r_min_mm / d.cell_mm), tau_max = std::log(r_max_mm / d.cell_mm);
   std::vector<double> value(static_cast<size_t>(radii) * angles);
   std::vector<Vec2> param(value.size());
@@ -63,7 +64,7 @@ std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& c
       const double tau = tau_min + (tau_max - tau_min) * i / std::max(radii - 1, 1);
       const Vec2 uv = polar_param(d, centre, tau, 2 * std::numbers::pi * j / angles).cwiseMax(d.lo).cwiseMin(d.hi);
       param[i * angles + j] = uv;
-      value[i * angles + j] = cost(surface.point(uv));
+      value[i * angles + j] = cost_at(surface, centre.face, uv, cost);
     }
   std::vector<std::pair<double, int>> minima;
   for (int i = 0; i < radii; ++i)
@@ -89,7 +90,7 @@ std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& c
 SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint& centre, const Vec2& start,
                                   const PointCost& cost, double r_min_mm, double r_max_mm, double stop_mm,
                                   double value_tolerance, bool stop_at_centre) {
-  const ParamDomain d = surface.domain();
+  const ParamDomain d = surface.domain(centre.face);
   // param = centre + exp(tau) (cos psi, sin psi) * cell: exp(tau) counts cells, each at most cell_mm.
   const double tau_min = std::log(r_min_mm / d.cell_mm), tau_max = std::log(r_max_mm / d.cell_mm);
   const auto param_at = [&](const Vec2& polar) {
@@ -99,7 +100,9 @@ SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint
   };
   // Polar points beyond the domain's edge are taken to the edge (clamped), so that a minimum on the
   // edge can be slid along rather than walled in.
-  const auto f = [&](const Vec2& polar) { return cost(surface.point(param_at(polar).cwiseMax(d.lo).cwiseMin(d.hi))); };
+  const auto f = [&](const Vec2& polar) {
+    return cost_at(surface, centre.face, param_at(polar).cwiseMax(d.lo).cwiseMin(d.hi), cost);
+  };
   const Vec2 offset = (start - centre.param).cwiseQuotient(d.cell);
   const double r0 = offset.norm();
   const Vec2 polar0(std::clamp(std::log(std::max(r0, 1e-300)), tau_min, tau_max), std::atan2(offset.y(), offset.x()));
@@ -115,7 +118,7 @@ SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint
   if (stop_at_centre) opt.abort_at = [&](const Vec2& polar) { return polar.x() < tau_min + slack; };
   const LocalSearchResult r = local_minimize(f, polar0, opt);
   SurfaceSearchResult out;
-  out.at = surface_point(surface, d, param_at(r.x).cwiseMax(d.lo).cwiseMin(d.hi));
+  out.at = surface.at(centre.face, param_at(r.x).cwiseMax(d.lo).cwiseMin(d.hi));
   out.value = r.value;
   out.evaluations = r.evaluations;
   out.reached_centre = r.x.x() < tau_min + slack;

@@ -18,16 +18,17 @@ struct SurfaceSearchResult {
   bool reached_outer = false;   ///< polar search: the minimum lies beyond its outer radius
 };
 
-/// Minimises `cost` from parameter `start` until steps move less than `stop_mm` on the surface, or
+/// Minimises `cost` from parameter `start` of face `face` (parameters the face's trim leaves out cost
+/// +infinity) until steps move less than `stop_mm` on the surface, or
 /// the cost settles to within `value_tolerance` (see LocalSearchOptions). With
 /// zone_radius_mm > 0 it stops as soon as it comes within that distance of `zone_centre`.
-[[nodiscard]] SurfaceSearchResult search_in_parameters(const PartSurface& surface, const Vec2& start,
+[[nodiscard]] SurfaceSearchResult search_in_parameters(const PartSurface& surface, int face, const Vec2& start,
                                                        const PointCost& cost, double stop_mm,
                                                        double value_tolerance,
                                                        const Vec3& zone_centre = Vec3::Zero(),
                                                        double zone_radius_mm = 0);
 
-/// Minimises `cost` in polar coordinates (log r, psi) about `centre`, r between r_min_mm and r_max_mm
+/// Minimises `cost` in polar coordinates (log r, psi) about `centre`, in centre's face, r between r_min_mm and r_max_mm
 /// (measured in parameter cells of at most cell_mm each), from parameter `start`. With
 /// `stop_at_centre` it stops as soon as it reaches r_min_mm (the caller knows the limit there).
 [[nodiscard]] SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint& centre,

@@ -142,6 +142,22 @@ Vec2 BezierPatch::speed_bound() const {
   return Vec2(degree_u() * along_u, degree_v() * along_v);
 }
 
+Vec2 BezierPatch::iso_length_bound() const {
+  const auto longest = [&](bool along_u) {
+    const int outer = along_u ? cols_ : rows_, inner = along_u ? rows_ : cols_;
+    double best = 0;
+    for (int k = 0; k < outer; ++k) {
+      double len = 0;
+      for (int m = 1; m < inner; ++m)
+        len += along_u ? (control_point(m, k) - control_point(m - 1, k)).norm()
+                       : (control_point(k, m) - control_point(k, m - 1)).norm();
+      best = std::max(best, len);
+    }
+    return best;
+  };
+  return Vec2(longest(true), longest(false));
+}
+
 Vec3 BezierPatch::normal(double u, double v) const {
   const Jet j = jet(u, v);
   Vec3 n = j.su.cross(j.sv);

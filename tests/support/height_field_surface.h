@@ -47,18 +47,18 @@ class HeightFieldSurface final : public PartSurface {
   [[nodiscard]] const SampleSet& samples() const override { return samples_; }
   [[nodiscard]] Box3 bounds() const override { return bounds_; }
 
-  [[nodiscard]] ParamDomain domain() const override {
+  [[nodiscard]] ParamDomain domain(int) const override {
     const Vec2 cell(1.0 / (nx_ - 1), 1.0 / (ny_ - 1));
     // One cell moves at most its diagonal in x, y times the steepest slope factor; the bound need not be tight.
     return {Vec2(0, 0), Vec2(1, 1), cell, samples_.spacing_mm * 2};
   }
-  [[nodiscard]] Vec3 point(const Vec2& uv) const override { return at(uv); }
+  [[nodiscard]] Vec3 point(int, const Vec2& uv) const override { return at(uv); }
   [[nodiscard]] std::optional<double> height_at(const Vec2& xy) const override {
     if (xy.x() < lo_.x() || xy.x() > hi_.x() || xy.y() < lo_.y() || xy.y() > hi_.y()) return std::nullopt;
     return h_.f(xy.x(), xy.y());
   }
 
-  [[nodiscard]] std::optional<LocalShape> local_shape(const Vec2& uv) const override {
+  [[nodiscard]] std::optional<LocalShape> local_shape(int, const Vec2& uv) const override {
     const Vec3 p = at(uv);
     const Vec2 g = h_.grad(p.x(), p.y());
     const Eigen::Matrix2d H = h_.hess(p.x(), p.y());
