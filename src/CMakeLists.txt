@@ -1,6 +1,7 @@
 # The vcrf library. Public headers live in include/vcrf; everything here, CGAL above all, is private.
 add_library(vcrf_core
   surface/bezier_patch.cpp
+  surface/nurbs_patch.cpp
   part/part.cpp
   surface/patch_surface.cpp
   surface/mesh_surface.cpp

@@ -25,7 +25,10 @@ class NurbsPatch final : public Face {
  public:
   /// @throw InputError naming the problem (prefixed by `origin` when given): decreasing knots, knot
   /// counts that do not match degree and net, non-positive or non-finite weights, degrees below 1 or
-  /// beyond the net, an empty or ragged net, an empty parameter domain, non-finite values.
+  /// beyond the net (or above 15), an empty or ragged net, an empty parameter domain, a knot repeated
+  /// more than the degree inside the domain (the surface would break apart there) or more than
+  /// degree + 1 anywhere, non-finite values, coordinates beyond kMaxCoordinateMm, weights whose ratio
+  /// exceeds 1e12.
   explicit NurbsPatch(NurbsData data, const std::string& origin = "");
 
   [[nodiscard]] const NurbsData& data() const { return data_; }
@@ -42,7 +45,12 @@ class NurbsPatch final : public Face {
  private:
   NurbsData data_;
   bool rational_ = false;
-  // (implementation's precomputed state: flattened homogeneous net, speed bounds, hull box)
+  int rows_ = 0, cols_ = 0;                      // n_u, n_v
+  int first_span_u_ = 0, last_span_u_ = 0;       // the first and last non-empty knot spans
+  int first_span_v_ = 0, last_span_v_ = 0;
+  std::vector<Eigen::Vector4d> homogeneous_;     // (w P, w) row-major, weights scaled to a maximum of 1
+  Vec2 speed_bound_;
+  Box3 hull_box_;
 };
 
 }  // namespace vcrf
