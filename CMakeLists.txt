@@ -26,6 +26,25 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
+# STEP and IGES import (src/part/cad_import.cpp); Debian's libocct-*-dev 7.6.
+find_package(OpenCASCADE REQUIRED)
+# Debian's OCCT config names /usr/lib/.../libtbb.so and libtbbmalloc.so in its targets' link interfaces,
+# files only libtbb-dev installs; the toolkits already carry their TBB dependency (DT_NEEDED), so library
+# paths that do not exist are dropped rather than failing the link.
+foreach(toolkit IN LISTS OpenCASCADE_LIBRARIES)
+  if(TARGET ${toolkit})
+    get_target_property(toolkit_links ${toolkit} INTERFACE_LINK_LIBRARIES)
+    if(toolkit_links)
+      set(existing_links)
+      foreach(link IN LISTS toolkit_links)
+        if(NOT (IS_ABSOLUTE "${link}" AND NOT EXISTS "${link}"))
+          list(APPEND existing_links "${link}")
+        endif()
+      endforeach()
+      set_target_properties(${toolkit} PROPERTIES INTERFACE_LINK_LIBRARIES "${existing_links}")
+    endif()
+  endif()
+endforeach()
 
 add_library(vcrf_warnings INTERFACE)
 target_compile_options(vcrf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow

@@ -68,3 +68,16 @@ target_include_directories(vcrf_core
 target_link_libraries(vcrf_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json assimp::assimp vcrf_warnings)
+
+# STEP and IGES import through OpenCASCADE. Its headers are seen by part/cad_import.cpp alone (an object
+# library of its own, with OCCT's include directory as SYSTEM so that their warnings do not meet
+# -Werror); its toolkits are linked privately.
+set(VCRF_OCCT_TOOLKITS TKSTEP TKIGES TKXSBase TKShHealing TKTopAlgo TKBRep TKGeomBase TKG3d TKG2d TKMath TKernel)
+set(VCRF_OCCT_TOOLKITS ${VCRF_OCCT_TOOLKITS} PARENT_SCOPE)
+add_library(vcrf_cad_import OBJECT part/cad_import.cpp)
+target_include_directories(vcrf_cad_import
+  PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vcrf_cad_import SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(vcrf_cad_import PRIVATE Eigen3::Eigen vcrf_warnings)
+target_sources(vcrf_core PRIVATE $<TARGET_OBJECTS:vcrf_cad_import>)
+target_link_libraries(vcrf_core PRIVATE ${VCRF_OCCT_TOOLKITS})

@@ -89,3 +89,11 @@ add_test(NAME cli_messages
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> MESHES=${PROJECT_SOURCE_DIR}/meshes bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/messages.sh)
 add_test(NAME cli_hostile
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh)
+
+# STEP and IGES import: its own binary, the only test code that sees OpenCASCADE (SYSTEM headers, its
+# toolkits linked privately); the tests write their STEP and IGES files through OCCT.
+add_executable(vcrf_cad_import_tests part/cad_import_test.cpp)
+target_include_directories(vcrf_cad_import_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(vcrf_cad_import_tests PRIVATE vcrf::core ${VCRF_OCCT_TOOLKITS} TKPrim TKBO TKGeomAlgo
+  GTest::gtest GTest::gtest_main vcrf_warnings)
+gtest_discover_tests(vcrf_cad_import_tests DISCOVERY_TIMEOUT 60)
