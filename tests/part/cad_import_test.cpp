@@ -16,11 +16,13 @@
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepLib.hxx>
 #include <BRepTools.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeRevol.hxx>
@@ -93,10 +95,10 @@ void write_step(const TopoDS_Shape& shape, const fs::path& file, const char* uni
   ASSERT_EQ(written, IFSelect_RetDone);
 }
 
-void write_iges(const TopoDS_Shape& shape, const fs::path& file) {
+void write_iges(const TopoDS_Shape& shape, const fs::path& file, const char* unit = "MM") {
   const QuietOcct quiet;
   IGESControl_Controller::Init();
-  IGESControl_Writer writer("MM", 0);  // faces as trimmed surfaces (entity 144), the usual IGES form
+  IGESControl_Writer writer(unit, 0);  // faces as trimmed surfaces (entity 144), the usual IGES form
   ASSERT_TRUE(writer.AddShape(shape));
   writer.ComputeModel();
   ASSERT_TRUE(writer.Write(file.string().c_str()));
@@ -426,6 +428,21 @@ TEST_F(CadImportTest, InchStepComesBackInMillimetres) {
     }
 }
 
+TEST_F(CadImportTest, InchIgesComesBackInMillimetres) {
+  write_iges(BRepPrimAPI_MakeBox(10, 20, 30).Shape(), file("box.igs"), "IN");
+  std::ifstream in(file("box.igs"));
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("4HINCH"), std::string::npos);  // the global section names the unit
+  EXPECT_NE(text.str().find("1.181102"), std::string::npos);  // 30 mm written as 1.181102 inch
+
+  const Part part = import_cad(file("box.igs"));
+  EXPECT_TRUE(has_note(part, "IGES file, unit: inch (converted to mm)")) << all_notes(part);
+  ASSERT_EQ(part.faces().size(), 6u);
+  EXPECT_LT((part.bounds().min - Vec3(0, 0, 0)).norm(), 1e-6);
+  EXPECT_LT((part.bounds().max - Vec3(10, 20, 30)).norm(), 1e-6);
+}
+
 TEST_F(CadImportTest, PlaneAndCylinderFacesLieOnTheTrueSurfaces) {
   const gp_Ax3 frame(gp_Pnt(1, 2, 3), gp_Dir(0.2, 0.3, 1), gp_Dir(1, 0, -0.2));
   const gp_Pln plane(frame);
@@ -563,7 +580,9 @@ TEST_F(CadImportTest, BadFilesAreRefusedNamingTheFile) {
   fs::create_directories(file("dir.step"));
   expect_refused(file("dir.step"), "not a regular file");
 
-  // Only a curve: no face to read.
+  // Only a vertex, only a curve: no face to read.
+  write_step(BRepBuilderAPI_MakeVertex(gp_Pnt(1, 2, 3)), file("vertex.step"));
+  expect_refused(file("vertex.step"), "no face or surface");
   write_step(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 5, 0)), file("curve.step"));
   expect_refused(file("curve.step"), "no face or surface");
 
