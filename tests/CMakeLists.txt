@@ -39,6 +39,7 @@ add_executable(vcrf_tests
   sweep/sweep_merge_test.cpp
   motion/plan_motion_test.cpp
 
+  part/faces_plan_test.cpp
   hostile/mesh_file_checks_test.cpp
   hostile/hostile_input_test.cpp
   hostile/interrupted_write_test.cpp)

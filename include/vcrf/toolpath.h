@@ -77,6 +77,8 @@ struct ToolPosition {
   double tilt_deg = 0;      ///< signed tilt beta (see docs/method.md for the sign)
   std::optional<Vec3> p1;   ///< first contact, on the surface
   std::optional<Vec3> p2;   ///< second contact, on the surface
+  /// Which face of a part of several faces each contact lies on (-1: a part of one face, or not known).
+  int p1_face = -1, p2_face = -1;
   ContactStatus status = ContactStatus::SingleContact;
 };
 

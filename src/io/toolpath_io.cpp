@@ -206,6 +206,15 @@ Toolpath parse_json(std::istream& text, const std::string& origin) {
         throw InputError(origin + ": footprint, drop_z or tilt_deg is not finite");
       if (j.contains("p1") && !j["p1"].is_null()) p.p1 = v3("p1");
       if (j.contains("p2") && !j["p2"].is_null()) p.p2 = v3("p2");
+      const auto face_index = [&](const char* key) {
+        if (!j.contains(key)) return -1;
+        const auto& f = j[key];
+        if (!f.is_number_integer() || f.get<long long>() < 0 || f.get<long long>() > 1000000000)
+          throw InputError(origin + ": '" + key + "' must be a face index from 0");
+        return f.get<int>();
+      };
+      p.p1_face = face_index("p1_face");
+      p.p2_face = face_index("p2_face");
       p.status = status_from_string(j.at("status").get<std::string>(), origin);
       path.positions.push_back(p);
     }
@@ -287,6 +296,8 @@ std::string toolpath_to_json(const Toolpath& path) {
     j["tilt_deg"] = p.tilt_deg;
     j["p1"] = p.p1 ? vec_json(*p.p1) : nlohmann::json(nullptr);
     j["p2"] = p.p2 ? vec_json(*p.p2) : nlohmann::json(nullptr);
+    if (p.p1 && p.p1_face >= 0) j["p1_face"] = p.p1_face;
+    if (p.p2 && p.p2_face >= 0) j["p2_face"] = p.p2_face;
     positions.push_back(std::move(j));
   }
   nlohmann::json doc;

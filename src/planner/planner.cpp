@@ -288,6 +288,7 @@ ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
   out.tilt_deg = tilt_deg;
   out.status = ContactStatus::Blended;
   out.p2.reset();
+  out.p2_face = -1;
   if (im.exact) {
     AxialTouchScratch scratch;
     (void)im.touch_exact_surface(out, scratch);
@@ -345,6 +346,8 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   }
   if (!place_dropped_tool(cutter, xy, centre_z, p.p, surface.bounds().max.z(), opt.lift_clearance_mm, pos))
     return report;
+  const bool several_faces = surface.face_count() > 1;
+  if (several_faces) pos.p1_face = p.face;
 
   // 2. The pseudo-insert through P. A bull-nose touching with its flat bottom has none.
   const std::optional<PivotFrame> pivot = pivot_frame(cutter, xy, centre_z, p.p);
@@ -434,7 +437,10 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   }
   const double beta = (best->sense == 0 ? 1 : -1) * best->turn;
   pos.status = best->two ? ContactStatus::TwoContacts : ContactStatus::LimitedAtP;
-  if (best->two) pos.p2 = senses[best->sense].q.p;
+  if (best->two) {
+    pos.p2 = senses[best->sense].q.p;
+    if (several_faces) pos.p2_face = senses[best->sense].q.face;
+  }
   pos.tilt_deg = beta / kDeg;
 
   // 6. Turn the tool by beta about the pivot axis through O1.
