@@ -524,6 +524,8 @@ struct AnalyticCase {
   std::vector<std::string> kinds;  // every face's label kind, in file order (a set of them)
 };
 
+void PrintTo(const AnalyticCase& c, std::ostream* os) { *os << c.name; }
+
 class AnalyticKinds : public CadImportTest, public ::testing::WithParamInterface<AnalyticCase> {};
 
 TEST_P(AnalyticKinds, ConvertAndAgreeWithOcct) {
