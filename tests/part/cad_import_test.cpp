@@ -59,7 +59,9 @@
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopLoc_Location.hxx>
 #include <TopoDS_Compound.hxx>
+#include <gp_Trsf.hxx>
 
 #include "vcrf/error.h"
 #include "vcrf/nurbs_patch.h"
@@ -270,6 +272,23 @@ TEST_F(CadImportTest, BezierFaceIsOcctsSurfaceWithItsDerivatives) {
     }
   EXPECT_TRUE(has_note(part, "STEP file, unit: millimetre")) << all_notes(part);
   EXPECT_TRUE(has_note(part, "1 face in the file, 1 read, 0 skipped")) << all_notes(part);
+}
+
+TEST_F(CadImportTest, PlacedFaceComesBackWhereItWasPlaced) {
+  const Handle(Geom_BezierSurface) bezier = bezier_surface();
+  gp_Trsf placement;
+  placement.SetRotation(gp_Ax1(gp_Pnt(5, 5, 0), gp_Dir(0.3, -0.2, 1)), 0.7);
+  placement.SetTranslationPart(gp_Vec(100, -40, 12));
+  const TopoDS_Shape placed = BRepBuilderAPI_MakeFace(bezier, Precision::Confusion()).Shape().Located(TopLoc_Location(placement));
+  write_step(placed, file("placed.step"));
+  const Part part = import_cad(file("placed.step"));
+  ASSERT_EQ(part.faces().size(), 1u);
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) {
+      const double u = i / 10.0, v = j / 10.0;
+      const Vec3 expected = vec(bezier->Value(u, v).Transformed(placement));
+      EXPECT_LT((part.faces()[0].surface->point(Vec2(u, v)) - expected).norm(), 1e-9);
+    }
 }
 
 /// The trimmed NURBS face read back from `path`: the patch is the surface, the hole is where OCCT
