@@ -32,11 +32,13 @@
 #include <BRep_Tool.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom2d_Circle.hxx>
+#include <GeomConvert.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_BezierSurface.hxx>
 #include <Geom_CylindricalSurface.hxx>
 #include <Geom_Plane.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
 #include <Geom_SurfaceOfLinearExtrusion.hxx>
 #include <Geom_TrimmedCurve.hxx>
 #include <GC_MakeArcOfCircle.hxx>
@@ -537,18 +539,37 @@ TopoDS_Shape revolution_and_extrusion() {
   return both;
 }
 
-struct AnalyticCase {
+/// A periodic B-spline cylinder (OCCT's own conversion of a cylinder) whose face runs across the seam,
+/// u in [2 pi - 1, 2 pi + 1], with a hole on the seam: the patch must be cut across the seam.
+TopoDS_Shape periodic_bspline_across_seam() {
+  const Handle(Geom_CylindricalSurface) cylinder = new Geom_CylindricalSurface(gp_Ax3(gp::XOY()), 10);
+  const Handle(Geom_BSplineSurface) surface =
+      GeomConvert::SurfaceToBSplineSurface(new Geom_RectangularTrimmedSurface(cylinder, 0.0, 2 * M_PI, 0.0, 5.0));
+  surface->SetUPeriodic();
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(surface, -1.0, 1.0, 0.0, 5.0, Precision::Confusion());
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  const Handle(Geom2d_Circle) circle =
+      new Geom2d_Circle(gp_Ax2d(gp_Pnt2d(0.5 * (u0 + u1), 2.5), gp_Dir2d(1, 0)), 0.8, Standard_False);
+  TopoDS_Edge edge = BRepBuilderAPI_MakeEdge(circle, surface);
+  BRepLib::BuildCurves3d(edge);
+  BRepBuilderAPI_MakeFace with_hole(face);
+  with_hole.Add(BRepBuilderAPI_MakeWire(edge));
+  return with_hole.Face();
+}
+
+struct KindCase {
   std::string name;
   TopoDS_Shape (*shape)();
   std::vector<std::string> kinds;  // every face's label kind, in file order (a set of them)
 };
 
-void PrintTo(const AnalyticCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const KindCase& c, std::ostream* os) { *os << c.name; }
 
-class AnalyticKinds : public CadImportTest, public ::testing::WithParamInterface<AnalyticCase> {};
+class SurfaceKinds : public CadImportTest, public ::testing::WithParamInterface<KindCase> {};
 
-TEST_P(AnalyticKinds, ConvertAndAgreeWithOcct) {
-  const AnalyticCase& c = GetParam();
+TEST_P(SurfaceKinds, ConvertAndAgreeWithOcct) {
+  const KindCase& c = GetParam();
   const fs::path path = file(c.name + ".step");
   write_step(c.shape(), path);
   const Part part = import_cad(path);
@@ -560,23 +581,34 @@ TEST_P(AnalyticKinds, ConvertAndAgreeWithOcct) {
         << label;
     EXPECT_GT(expect_agrees_with_occt(part.faces()[k], occt[k], 0.05, 16), 0) << label;
   }
+  if (c.name == "periodic_bspline_across_seam") {  // cut across the seam: the face's own 2 radians
+    ASSERT_EQ(part.faces().size(), 1u);
+    EXPECT_EQ(part.faces()[0].trim.size(), 2u) << all_notes(part);
+    const PartFace& f = part.faces()[0];
+    const Vec2 lo = f.surface->param_lo(), hi = f.surface->param_hi();
+    EXPECT_NEAR(hi.x() - lo.x(), 2.0, 1e-9);
+    EXPECT_FALSE(f.contains(0.5 * (lo + hi)));  // the hole's centre, on the seam
+    EXPECT_LT(std::abs(f.surface->point(0.5 * (lo + hi)).y()), 1e-9);  // the seam is at angle 0
+    EXPECT_TRUE(f.contains(lo + 0.05 * (hi - lo)));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    CadImport, AnalyticKinds,
+    CadImport, SurfaceKinds,
     ::testing::Values(
-        AnalyticCase{"sphere", [] { return BRepPrimAPI_MakeSphere(gp_Pnt(3, -2, 1), 7).Shape(); }, {"sphere"}},
-        AnalyticCase{"cone", [] { return BRepPrimAPI_MakeCone(6, 2, 9).Shape(); }, {"cone", "plane"}},
-        AnalyticCase{"torus", [] { return BRepPrimAPI_MakeTorus(12, 4).Shape(); }, {"torus"}},
-        AnalyticCase{"holed_cylinder",  // a cylinder drilled through across its seam, and its caps
+        KindCase{"sphere", [] { return BRepPrimAPI_MakeSphere(gp_Pnt(3, -2, 1), 7).Shape(); }, {"sphere"}},
+        KindCase{"cone", [] { return BRepPrimAPI_MakeCone(6, 2, 9).Shape(); }, {"cone", "plane"}},
+        KindCase{"torus", [] { return BRepPrimAPI_MakeTorus(12, 4).Shape(); }, {"torus"}},
+        KindCase{"holed_cylinder",  // a cylinder drilled through across its seam, and its caps
                      [] {
                        const TopoDS_Shape body = BRepPrimAPI_MakeCylinder(gp_Ax2(gp::Origin(), gp::DZ()), 10, 20).Shape();
                        const TopoDS_Shape drill = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-20, 0, 10), gp::DX()), 3, 40).Shape();
                        return BRepAlgoAPI_Cut(body, drill).Shape();
                      },
                      {"cylinder", "plane"}},
-        AnalyticCase{"revolution_extrusion", revolution_and_extrusion, {"revolution", "extrusion"}}),
-    [](const ::testing::TestParamInfo<AnalyticCase>& param_info) { return param_info.param.name; });
+        KindCase{"revolution_extrusion", revolution_and_extrusion, {"revolution", "extrusion"}},
+        KindCase{"periodic_bspline_across_seam", periodic_bspline_across_seam, {"nurbs"}}),
+    [](const ::testing::TestParamInfo<KindCase>& param_info) { return param_info.param.name; });
 
 void expect_refused(const fs::path& path, const std::string& why, const CadImportOptions& options = {}) {
   try {
