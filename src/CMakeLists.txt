@@ -2,6 +2,7 @@
 add_library(vcrf_core
   surface/bezier_patch.cpp
   surface/nurbs_patch.cpp
+  surface/nurbs_speed_bound.cpp
   part/part.cpp
   surface/patch_surface.cpp
   surface/mesh_surface.cpp
@@ -38,6 +39,7 @@ add_library(vcrf_core
   simulate/simulate.cpp
   io/atomic_file.cpp
   io/file_reading.cpp
+  io/face_json.cpp
   io/surface_io.cpp
   io/toolpath_io.cpp
   io/mesh_import.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests: one file per algorithm, mirroring src/.
 add_executable(vcrf_tests
   surface/bezier_patch_test.cpp
+  surface/nurbs_patch_test.cpp
   io/mesh_export_test.cpp
   surface/mesh_surface_test.cpp
   surface/smoothed_mesh_surface_test.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "surface/bspline_basis.h"
+#include "surface/nurbs_speed_bound.h"
 #include "vcrf/error.h"
 #include "vcrf/input_limits.h"
 
@@ -147,58 +148,13 @@ NurbsPatch::NurbsPatch(NurbsData data, const std::string& origin) : data_(std::m
       hull_box_.extend(pt);
     }
 
-  // Speed bounds (docs/nurbs.md). A B-spline's S_u is the B-spline of degree (p - 1, q) with control
-  // points Q_ij = p (P_{i+1,j} - P_ij) / (t_{i+p+1} - t_{i+1}) (a zero denominator multiplies a basis
-  // function that vanishes), so by the convex hull |S_u| <= max |Q_ij|. A rational patch: on the span
-  // window (ku, kv), with c_ij = w_ij (P_ij - S),
-  //   |S_u| <= max_ij p / (t_{i+p+1} - t_{i+1}) (min(w_ij, w_{i+1,j}) |P_{i+1,j} - P_ij|
-  //                                              + |w_{i+1,j} - w_ij| diam(window)) / min(window weights).
-  const auto& tu = data_.knots_u;
-  const auto& tv = data_.knots_v;
-  const auto point_of = [&](int i, int j) -> const Vec3& { return net[i][j]; };
-  const auto weight_of = [&](int i, int j) { return homogeneous_[static_cast<size_t>(i) * cols_ + j].w(); };
-  double bound_u = 0, bound_v = 0;
-  if (!rational_) {
-    for (int i = 0; i + 1 < rows_; ++i) {
-      const double span = tu[i + p + 1] - tu[i + 1];
-      if (!(span > 0)) continue;
-      for (int j = 0; j < cols_; ++j) bound_u = std::max(bound_u, p * (point_of(i + 1, j) - point_of(i, j)).norm() / span);
-    }
-    for (int j = 0; j + 1 < cols_; ++j) {
-      const double span = tv[j + q + 1] - tv[j + 1];
-      if (!(span > 0)) continue;
-      for (int i = 0; i < rows_; ++i) bound_v = std::max(bound_v, q * (point_of(i, j + 1) - point_of(i, j)).norm() / span);
-    }
-  } else {
-    for (int ku = first_span_u_; ku <= last_span_u_; ++ku) {
-      if (!(tu[ku] < tu[ku + 1])) continue;
-      for (int kv = first_span_v_; kv <= last_span_v_; ++kv) {
-        if (!(tv[kv] < tv[kv + 1])) continue;
-        Box3 window;
-        double window_w_min = 1;
-        for (int i = ku - p; i <= ku; ++i)
-          for (int j = kv - q; j <= kv; ++j) {
-            window.extend(point_of(i, j));
-            window_w_min = std::min(window_w_min, weight_of(i, j));
-          }
-        const double diameter = (window.max - window.min).norm();
-        const auto term = [&](const Vec3& a, const Vec3& b, double wa, double wb) {
-          return std::min(wa, wb) * (b - a).norm() + std::abs(wb - wa) * diameter;
-        };
-        for (int i = ku - p; i < ku; ++i)
-          for (int j = kv - q; j <= kv; ++j)
-            bound_u = std::max(bound_u, p / (tu[i + p + 1] - tu[i + 1]) *
-                                            term(point_of(i, j), point_of(i + 1, j), weight_of(i, j), weight_of(i + 1, j)) /
-                                            window_w_min);
-        for (int i = ku - p; i <= ku; ++i)
-          for (int j = kv - q; j < kv; ++j)
-            bound_v = std::max(bound_v, q / (tv[j + q + 1] - tv[j + 1]) *
-                                            term(point_of(i, j), point_of(i, j + 1), weight_of(i, j), weight_of(i, j + 1)) /
-                                            window_w_min);
-      }
-    }
-  }
-  speed_bound_ = Vec2(bound_u, bound_v);
+  // Speed bounds, proved (src/surface/nurbs_speed_bound.h, docs/nurbs.md).
+  HomogeneousNet bound_net;
+  bound_net.degree_u = p, bound_net.degree_v = q;
+  bound_net.rows = rows_, bound_net.cols = cols_;
+  bound_net.knots_u = data_.knots_u, bound_net.knots_v = data_.knots_v;
+  bound_net.points = homogeneous_;
+  speed_bound_ = nurbs_speed_bound(std::move(bound_net), rational_);
   if (!speed_bound_.allFinite())
     fail("the patch's derivatives are too large to bound (knot spans too short for the size of its control net)");
 }
