@@ -23,6 +23,7 @@ add_executable(vcrf_tests
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
+  io/face_json_test.cpp
   verifier_test.cpp
   mesh_verifier_test.cpp
   verify/motion_test.cpp
