@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests: one file per algorithm, mirroring src/.
 add_executable(vcrf_tests
   surface/bezier_patch_test.cpp
+  surface/nurbs_patch_test.cpp
   io/mesh_export_test.cpp
   surface/mesh_surface_test.cpp
   surface/smoothed_mesh_surface_test.cpp
@@ -22,6 +23,7 @@ add_executable(vcrf_tests
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
+  io/face_json_test.cpp
   verifier_test.cpp
   mesh_verifier_test.cpp
   verify/motion_test.cpp
