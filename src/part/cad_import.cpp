@@ -530,6 +530,13 @@ Part import_shape(const ReadShape& read, const std::string& name, const CadImpor
       if (!all) throw;
       face_notes.push_back(std::string(e.what()) + " (skipped)");
       ++skipped;
+    } catch (const Standard_Failure& failure) {  // OCCT gave up on this face alone
+      const std::string label = "face " + std::to_string(k) + " (" + surface_kind(BRep_Tool::Surface(face)) + ")";
+      const std::string reason = std::string("OpenCASCADE failed on it: ") + failure.DynamicType()->Name() + " " +
+                                 (failure.GetMessageString() ? failure.GetMessageString() : "");
+      if (!all) throw InputError(name + ": " + label + " cannot be read: " + reason);
+      face_notes.push_back(label + ": skipped: " + reason);
+      ++skipped;
     }
   }
   if (part_faces.empty())
