@@ -207,6 +207,11 @@ std::string surface_kind(const Handle(Geom_Surface)& surface) {
   }
 }
 
+/// How notes and messages name a face: "face 3 (cylinder)".
+std::string face_label(const TopoDS_Face& face, int index) {
+  return "face " + std::to_string(index) + " (" + surface_kind(BRep_Tool::Surface(face)) + ")";
+}
+
 /// Why a face is left out (a note when all faces are read, an InputError when it was asked for).
 struct FaceSkipped {
   std::string reason;
@@ -419,8 +424,7 @@ struct ImportedFace {
 };
 
 ImportedFace import_face(const TopoDS_Face& original, int index, const std::string& file, double tolerance) {
-  const std::string kind = surface_kind(BRep_Tool::Surface(original));
-  const std::string label = "face " + std::to_string(index) + " (" + kind + ")";
+  const std::string label = face_label(original, index);
   // Converted forward: the wires' edges then carry their orientation on the surface itself.
   BRepBuilderAPI_NurbsConvert convert(TopoDS::Face(original.Oriented(TopAbs_FORWARD)), Standard_True);
   if (!convert.IsDone()) throw FaceSkipped{"OpenCASCADE could not convert it to a NURBS surface"};
@@ -522,7 +526,7 @@ Part import_shape(const ReadShape& read, const std::string& name, const CadImpor
       part_faces.push_back(std::move(imported.face));
       face_notes.push_back(std::move(imported.note));
     } catch (const FaceSkipped& skip) {
-      const std::string label = "face " + std::to_string(k) + " (" + surface_kind(BRep_Tool::Surface(face)) + ")";
+      const std::string label = face_label(face, k);
       if (!all) throw InputError(name + ": " + label + " cannot be read: " + skip.reason);
       face_notes.push_back(label + ": skipped: " + skip.reason);
       ++skipped;
@@ -531,7 +535,7 @@ Part import_shape(const ReadShape& read, const std::string& name, const CadImpor
       face_notes.push_back(std::string(e.what()) + " (skipped)");
       ++skipped;
     } catch (const Standard_Failure& failure) {  // OCCT gave up on this face alone
-      const std::string label = "face " + std::to_string(k) + " (" + surface_kind(BRep_Tool::Surface(face)) + ")";
+      const std::string label = face_label(face, k);
       const std::string reason = std::string("OpenCASCADE failed on it: ") + failure.DynamicType()->Name() + " " +
                                  (failure.GetMessageString() ? failure.GetMessageString() : "");
       if (!all) throw InputError(name + ": " + label + " cannot be read: " + reason);
