@@ -305,14 +305,15 @@ TEST(NurbsPatch, SpeedBoundHoldsOnRandomPatches) {
         EXPECT_LE(bound.x(), slack * su) << dq[0] << "x" << dq[1] << " rational " << rational;
         EXPECT_LE(bound.y(), slack * sv) << dq[0] << "x" << dq[1] << " rational " << rational;
       }
-  // The cylinder: the bound against the sampled |S_u| of its circular arcs.
+  // The exact cylinder (measured: 1.08 and 1.10 times the true maxima).
   const NurbsPatch cylinder(test::half_cylinder(20, 50));
   double su = 0;
   for (int a = 0; a <= 200; ++a) su = std::max(su, cylinder.jet(Vec2(a / 200.0, 0.5)).su.norm());
   EXPECT_GE(cylinder.speed_bound().x(), su);
-  // The straight extrusion: |S_v| = 50 everywhere; the rational bound pays the weight ratio sqrt(2).
+  EXPECT_LE(cylinder.speed_bound().x(), 1.15 * su);
+  // The straight extrusion: |S_v| = 50 everywhere; the rational bound keeps part of a window's weight ratio.
   EXPECT_GE(cylinder.speed_bound().y(), 50);
-  EXPECT_LE(cylinder.speed_bound().y(), 50 * std::sqrt(2.0) + 1e-9);
+  EXPECT_LE(cylinder.speed_bound().y(), 1.15 * 50);
 }
 
 TEST(NurbsPatch, HullBoxContainsTheSurface) {
