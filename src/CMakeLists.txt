@@ -29,6 +29,8 @@ add_library(vcrf_core
   motion/segment_refinement.cpp
   verify/penetration.cpp
   verify/verifier.cpp
+  verify/face_samples.cpp
+  verify/report_format.cpp
   verify/mesh_verifier.cpp
   verify/report_building.cpp
   simulate/tool_lower_sheet.cpp

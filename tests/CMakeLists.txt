@@ -8,6 +8,7 @@ add_executable(vcrf_tests
   surface/mesh_surface_test.cpp
   surface/smoothed_mesh_surface_test.cpp
   surface/mesh_height_grid_test.cpp
+  surface/tessellate_part_test.cpp
   rays/circular_ray_test.cpp
   planner/drop_closed_form_test.cpp
   planner/tilt_closed_form_test.cpp
@@ -25,6 +26,7 @@ add_executable(vcrf_tests
   verifier_test.cpp
   mesh_verifier_test.cpp
   verify/motion_test.cpp
+  verify/part_verifier_test.cpp
   post/machine_test.cpp
   post/kinematics_test.cpp
   post/gcode_test.cpp
@@ -33,6 +35,7 @@ add_executable(vcrf_tests
   post/motion_replay_test.cpp
   simulate/tool_lower_sheet_test.cpp
   simulate/simulate_test.cpp
+  simulate/part_simulate_test.cpp
   io/viewer_export_test.cpp
   sweep/sweep_grid_test.cpp
   sweep/sweep_shard_test.cpp

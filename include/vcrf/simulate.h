@@ -12,6 +12,7 @@
 #include "vcrf/bezier_patch.h"
 #include "vcrf/cutter.h"
 #include "vcrf/geometry.h"
+#include "vcrf/part.h"
 #include "vcrf/toolpath.h"
 #include "vcrf/triangle_mesh.h"
 
@@ -71,11 +72,18 @@ struct SimulationReport {
   double seconds = 0;
 };
 
-/// Simulates `path` over the patch (heights from the patch evaluated exactly, by inverting x(u, v),
-/// y(u, v) at each grid point). Lifts are skipped; each pass's consecutive cut positions are joined by
-/// poses with tip and axis interpolated linearly, the axis renormalised.
-/// @throw InputError for an invalid cutter or options, a non-unit or non-finite pose, or a grid of
-/// more than 50 million points.
+/// Simulates `path` over the part. The design height of a part of faces is the upper envelope of its
+/// faces: at each grid point the highest face whose parameters reach it inside their trim (x(u, v),
+/// y(u, v) inverted, z evaluated exactly); no face there, no surface (NaN; a trimmed hole is not part).
+/// A mesh part: the highest triangle under each grid point. Lifts are skipped; each pass's consecutive
+/// cut positions are joined by poses with tip and axis interpolated linearly, the axis renormalised.
+/// @throw InputError for an invalid cutter or options, a non-unit or non-finite pose, a grid of more
+/// than 50 million points, or a mesh with an index out of range.
+[[nodiscard]] SimulationReport simulate_machining(const Toolpath& path, const Part& part, const Cutter& cutter,
+                                                  const SimulateOptions& options = {},
+                                                  const SimulateProgress& progress = {});
+
+/// simulate_machining on a part of this one patch (kept for the callers that hold a patch).
 [[nodiscard]] SimulationReport simulate_machining(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
                                                   const SimulateOptions& options = {},
                                                   const SimulateProgress& progress = {});

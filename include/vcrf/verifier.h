@@ -11,6 +11,7 @@
 #include "vcrf/bezier_patch.h"
 #include "vcrf/cutter.h"
 #include "vcrf/geometry.h"
+#include "vcrf/part.h"
 #include "vcrf/toolpath.h"
 #include "vcrf/triangle_mesh.h"
 
@@ -41,6 +42,7 @@ struct PositionCheck {
   /// in reach; -infinity when no surface lies within reach of the tool (Ro + Ri from C).
   double max_penetration_mm = -std::numeric_limits<double>::infinity();
   Vec3 worst_point{0, 0, 0};                 ///< surface point of max penetration
+  int worst_face = -1;                       ///< index into Part::faces() of worst_point; -1: a mesh, or none
   double p1_surface_mm = 0, p1_tool_mm = 0;  ///< distance of p1 to the surface / to the tool surface (0 if absent)
   double p2_surface_mm = 0, p2_tool_mm = 0;  ///< same for p2
   bool has_p1 = false, has_p2 = false;
@@ -59,6 +61,7 @@ struct MoveCheck {
   double max_penetration_mm = -std::numeric_limits<double>::infinity();
   double s = 0;                    ///< where along the move the deepest pose is
   Vec3 worst_point{0, 0, 0};       ///< surface point of max penetration
+  int worst_face = -1;             ///< index into Part::faces() of worst_point; -1: a mesh, or none
   int poses = 0;                   ///< poses measured (sub-steps and refinement)
   double largest_sub_step_mm = 0;  ///< bound of how far any cutter point moves between sub-steps
   bool gouge = false;              ///< max_penetration_mm > tolerance
@@ -73,9 +76,13 @@ struct VerifyReport {
   double worst_gouge_mm = -std::numeric_limits<double>::infinity();
   int worst_gouge_position = -1;  ///< index into Toolpath::positions, -1 if nothing was checked
   Vec3 worst_gouge_point{0, 0, 0};
+  int worst_gouge_face = -1;  ///< index into Part::faces() (face_labels) of the worst gouge point; -1: none or a mesh
   double worst_contact_error_mm = 0;  ///< largest distance of a given contact to the surface or the tool
   int worst_contact_position = -1;
-  int grid_u = 0, grid_v = 0;  ///< the sample grid used: grid_u x grid_v parameter samples
+  int grid_u = 0, grid_v = 0;  ///< the first face's sample grid: grid_u x grid_v parameter samples
+  int faces = 0;               ///< faces of the part (0: a mesh)
+  long long samples = 0;       ///< samples over all faces (trimmed faces: inside the trim and along it)
+  std::vector<std::string> face_labels;  ///< PartFace::label of each face, for naming where a gouge is
   /// No gouge and no contact off (positions and, if checked, motion), and some cut position checked.
   bool passed = true;
   /// The toolpath has no cut row at all (empty, or only lifts and links): nothing to check, not passed.
@@ -93,12 +100,20 @@ struct VerifyReport {
   std::vector<MoveCheck> moves;              ///< one per move checked, in toolpath order
 };
 
-/// Checks every cut position of `path`: the deepest surface point inside the cutter (dense samples
-/// around the tool, then a local search on the patch) and how far the given contacts p1, p2 lie from
-/// the surface and from the tool; with options.check_motion, also every move (see MoveCheck) with the
-/// same depth measure at sub-steps along it, refined in s.
+/// Checks every cut position of `path` against the part: the deepest surface point inside the cutter
+/// and how far the given contacts p1, p2 lie from the surface and from the tool; with
+/// options.check_motion, also every move (see MoveCheck) with the same depth measure at sub-steps along
+/// it, refined in s. A part of faces: every face sampled on its own grid at options.sample_spacing_mm
+/// (guaranteed through Face::speed_bound; samples outside a face's trim dropped, samples along the trim
+/// added), all faces' samples around the tool measured, the deepest refined by a local search in their
+/// face's parameters that stays inside the trim (docs/verifier.md, "Parts of faces"); contacts measured to
+/// the nearest point of any face inside its trim. A mesh part: the mesh overload below.
 /// @throw InputError for an invalid cutter or options, or a position whose axis is not unit or whose
 /// values are not finite.
+[[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const Part& part, const Cutter& cutter,
+                                           const VerifyOptions& options = {});
+
+/// verify_toolpath on a part of this one patch (kept for the callers that hold a patch).
 [[nodiscard]] VerifyReport verify_toolpath(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
                                            const VerifyOptions& options = {});
 

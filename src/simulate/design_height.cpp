@@ -15,16 +15,30 @@ constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-PatchHeight::PatchHeight(const BezierPatch& patch)
-    : face_{std::shared_ptr<const Face>(&patch, [](const Face*) {}), {}, "patch"}, inverse_(face_) {}
+FacesHeight::FacesHeight(const Part& part) {
+  for (const PartFace& face : part.faces()) {
+    faces_.push_back(OneFace{&face, FaceXYInverse(face), face.surface->hull_box()});
+    bounds_.extend(faces_.back().inverse.bounds().min);
+    bounds_.extend(faces_.back().inverse.bounds().max);
+  }
+}
 
-double PatchHeight::height(double x, double y) {
-  std::optional<Vec2> uv = last_ok_ ? invert_xy_from(*face_.surface, x, y, last_uv_) : std::nullopt;
-  if (!uv) uv = inverse_.param_at(face_, x, y);
-  last_ok_ = uv.has_value();
-  if (!uv) return kNone;
-  last_uv_ = *uv;
-  return face_.surface->point(*uv).z();
+double FacesHeight::height(double x, double y) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (OneFace& f : faces_) {
+    if (x < f.hull.min.x() || x > f.hull.max.x() || y < f.hull.min.y() || y > f.hull.max.y()) {
+      f.last_ok = false;
+      continue;
+    }
+    std::optional<Vec2> uv = f.last_ok ? invert_xy_from(*f.face->surface, x, y, f.last_uv) : std::nullopt;
+    if (uv && !f.face->contains(*uv)) uv.reset();
+    if (!uv) uv = f.inverse.param_at(*f.face, x, y);
+    f.last_ok = uv.has_value();
+    if (!uv) continue;
+    f.last_uv = *uv;
+    best = std::max(best, f.face->surface->point(*uv).z());
+  }
+  return std::isfinite(best) ? best : kNone;
 }
 
 MeshHeight::MeshHeight(const TriangleMesh& mesh) : mesh_(mesh) {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "surface/face_xy_inverse.h"
-#include "vcrf/bezier_patch.h"
+#include "vcrf/part.h"
 #include "vcrf/geometry.h"
 #include "vcrf/triangle_mesh.h"
 
@@ -20,21 +20,30 @@ class DesignHeight {
   [[nodiscard]] virtual Box3 bounds() const = 0;
 };
 
-/// A Bézier patch read as a height field: (u, v) with x(u, v) = x, y(u, v) = y is found by Newton's
-/// method (surface/face_xy_inverse.h), from the previous query's answer (grid points come in rows)
-/// or else from the nearest point of a coarse (u, v) grid. Then z(u, v) is exact.
-/// A patch that folds over itself in XY gives one of its sheets. Not thread-safe (the warm start).
-class PatchHeight final : public DesignHeight {
+/// A part of faces read as a height field: the upper envelope of its faces, max over the faces whose
+/// parameters reach (x, y) inside their trim of z(u, v). Per face, (u, v) with x(u, v) = x, y(u, v) = y
+/// is found by Newton's method (surface/face_xy_inverse.h), from that face's previous answer (grid
+/// points come in rows) or else from the nearest point of its coarse (u, v) grid; then z(u, v) is exact.
+/// A point outside a face's hull box in XY is not asked of it. A face that folds over itself in XY
+/// gives one of its sheets. Not thread-safe (the warm starts).
+class FacesHeight final : public DesignHeight {
  public:
-  explicit PatchHeight(const BezierPatch& patch);
+  /// `part` must be a part of faces and outlive this object.
+  explicit FacesHeight(const Part& part);
   [[nodiscard]] double height(double x, double y) override;
-  [[nodiscard]] Box3 bounds() const override { return inverse_.bounds(); }
+  /// The union of the faces' coarse grid boxes.
+  [[nodiscard]] Box3 bounds() const override { return bounds_; }
 
  private:
-  PartFace face_;  // the patch, not owned
-  FaceXYInverse inverse_;
-  Vec2 last_uv_{0.5, 0.5};
-  bool last_ok_ = false;
+  struct OneFace {
+    const PartFace* face;
+    FaceXYInverse inverse;
+    Box3 hull;
+    Vec2 last_uv{0, 0};
+    bool last_ok = false;
+  };
+  std::vector<OneFace> faces_;
+  Box3 bounds_;
 };
 
 /// A triangle mesh read as a height field: the highest triangle over (x, y), found through XY

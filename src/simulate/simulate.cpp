@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "io/atomic_file.h"
@@ -311,10 +312,22 @@ std::string describe_gouge(const MapExtreme& e) {
 
 }  // namespace
 
+SimulationReport simulate_machining(const Toolpath& path, const Part& part, const Cutter& cutter,
+                                    const SimulateOptions& options, const SimulateProgress& progress) {
+  if (const TriangleMesh* mesh = part.mesh()) {
+    simulate::MeshHeight design(*mesh);
+    return run_simulation(path, design, cutter, options, progress);
+  }
+  simulate::FacesHeight design(part);
+  return run_simulation(path, design, cutter, options, progress);
+}
+
 SimulationReport simulate_machining(const Toolpath& path, const BezierPatch& patch, const Cutter& cutter,
                                     const SimulateOptions& options, const SimulateProgress& progress) {
-  simulate::PatchHeight design(patch);
-  return run_simulation(path, design, cutter, options, progress);
+  // A part holding the patch without owning it, for this call.
+  const Part part =
+      Part::of_faces("patch", {PartFace{std::shared_ptr<const Face>(&patch, [](const Face*) {}), {}, "patch"}});
+  return simulate_machining(path, part, cutter, options, progress);
 }
 
 SimulationReport simulate_machining(const Toolpath& path, const TriangleMesh& mesh, const Cutter& cutter,

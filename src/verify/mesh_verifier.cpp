@@ -449,7 +449,7 @@ class PositionVerifier {
   /// position).
   verify::PoseDepth depth_of_pose(const Vec3& tip, const Vec3& axis) {
     const Deepest deepest = find_deepest_point(tip + cutter_.ri * axis, axis);
-    return verify::PoseDepth{deepest.depth, deepest.point};
+    return verify::PoseDepth{deepest.depth, deepest.point, -1};
   }
 
  private:

@@ -36,6 +36,7 @@ namespace vcrf::verify {
 struct PoseDepth {
   double depth = -std::numeric_limits<double>::infinity();
   Vec3 point{0, 0, 0};
+  int face = -1;  ///< index into Part::faces() of `point`; -1: a mesh, or no surface point
 };
 
 /// Whether the verifier checks the move from `from` to the row after it, `to`: both rows in the same
@@ -138,6 +139,7 @@ MoveCheck check_move(const Toolpath& path, int from, const MotionSettings& setti
       out.max_penetration_mm = d.depth;
       out.s = s;
       out.worst_point = d.point;
+      out.worst_face = d.face;
     }
   };
   // A pose wholly above the part's top cannot gouge: its depth is at most top - lowest (< 0).
@@ -145,7 +147,7 @@ MoveCheck check_move(const Toolpath& path, int from, const MotionSettings& setti
     const Vec3 tip = move.tip(s), axis = move.axis(s);
     ++out.poses;
     const double lowest = lowest_tool_z(settings.cutter, tip, axis);
-    PoseDepth d = lowest > settings.part_top_z ? PoseDepth{settings.part_top_z - lowest, tip} : depth_of_pose(tip, axis);
+    PoseDepth d = lowest > settings.part_top_z ? PoseDepth{settings.part_top_z - lowest, tip, -1} : depth_of_pose(tip, axis);
     keep(s, d);
     return d.depth;
   };

@@ -62,6 +62,7 @@ void add_to_report(const PositionCheck& c, VerifyReport& report) {
     report.worst_gouge_mm = c.max_penetration_mm;
     report.worst_gouge_position = c.position;
     report.worst_gouge_point = c.worst_point;
+    report.worst_gouge_face = c.worst_face;
   }
   const double contact_error = std::max({c.p1_surface_mm, c.p1_tool_mm, c.p2_surface_mm, c.p2_tool_mm});
   if ((c.has_p1 || c.has_p2) && (report.worst_contact_position < 0 || contact_error > report.worst_contact_error_mm)) {

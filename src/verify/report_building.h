@@ -64,7 +64,7 @@ void check_toolpath(const Toolpath& path, const Cutter& cutter, const VerifyOpti
     auto known_depth = [&](int row) -> std::optional<PoseDepth> {
       if (check_of_row[row] < 0) return std::nullopt;
       const PositionCheck& c = report.checks[check_of_row[row]];
-      return PoseDepth{c.max_penetration_mm, c.worst_point};
+      return PoseDepth{c.max_penetration_mm, c.worst_point, c.worst_face};
     };
     for (std::size_t m = 0; m < moves.size(); ++m) {
       if (progress) progress(path.positions.size() + m, total);
