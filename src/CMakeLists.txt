@@ -1,6 +1,8 @@
 # The vcrf library. Public headers live in include/vcrf; everything here, CGAL above all, is private.
 add_library(vcrf_core
   surface/bezier_patch.cpp
+  surface/nurbs_patch.cpp
+  surface/nurbs_speed_bound.cpp
   part/part.cpp
   surface/patch_surface.cpp
   surface/mesh_surface.cpp
@@ -39,6 +41,7 @@ add_library(vcrf_core
   simulate/simulate.cpp
   io/atomic_file.cpp
   io/file_reading.cpp
+  io/face_json.cpp
   io/surface_io.cpp
   io/toolpath_io.cpp
   io/mesh_import.cpp
