@@ -77,8 +77,9 @@ void degrees_from_json(const json& object, const std::string& origin, int& p, in
     const json& d = (*it)[k];
     const std::string where = origin + ": " + index("degree", k);
     if (!d.is_number_integer()) throw InputError(where + " is not an integer");
-    const bool in_range = d.is_number_unsigned() ? d.get<std::uint64_t>() <= 1000000u
-                                                 : (d.get<std::int64_t>() >= -1000000 && d.get<std::int64_t>() <= 1000000);
+    const bool in_range = d.is_number_unsigned()
+                              ? d.get<std::uint64_t>() <= 1000000u
+                              : (d.get<std::int64_t>() >= -1000000 && d.get<std::int64_t>() <= 1000000);
     if (!in_range)
       throw InputError(where + " is out of range: degrees are at most 15");
     *out[k] = static_cast<int>(d.get<std::int64_t>());
@@ -131,7 +132,8 @@ NurbsPatch nurbs_from_json(const json& object, const std::string& origin) {
 }
 
 std::shared_ptr<const Face> face_from_json(const json& object, const std::string& origin) {
-  if (!object.is_object()) throw InputError(origin + ": expected a JSON object with a \"type\" (\"bezier\" or \"nurbs\")");
+  if (!object.is_object())
+    throw InputError(origin + ": expected a JSON object with a \"type\" (\"bezier\" or \"nurbs\")");
   const std::string type = type_of(object);
   if (type == "bezier") return std::make_shared<const BezierPatch>(bezier_from_json(object, origin));
   if (type == "nurbs") return std::make_shared<const NurbsPatch>(nurbs_from_json(object, origin));

@@ -41,7 +41,8 @@ void insert_knot_u(HomogeneousNet& net, double x) {
         q = net.points[static_cast<size_t>(i) * cols + j];
       } else if (i <= k) {
         const double a = (x - t[i]) / (t[i + p] - t[i]);
-        q = a * net.points[static_cast<size_t>(i) * cols + j] + (1 - a) * net.points[static_cast<size_t>(i - 1) * cols + j];
+        const size_t here = static_cast<size_t>(i) * cols + j;
+        q = a * net.points[here] + (1 - a) * net.points[here - cols];
       } else {
         q = net.points[static_cast<size_t>(i - 1) * cols + j];
       }

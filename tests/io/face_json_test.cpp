@@ -85,7 +85,8 @@ TEST(FaceJson, MessagesNameTheJsonPath) {
   expect(with("degree", json::array({2, 1.5})), "degree[1] is not an integer");
   expect(with("degree", json::array({2, 10000000000LL})), "degree[1] is out of range");
   expect(with("degree", json::array({3, 1})), "degree_u 3 needs at least 4 control points along u");
-  expect(with("degree", json::array({1, 1})), "knots_u has 6 knots; 3 control points along u of degree 1 need 3 + 1 + 1 = 5");
+  expect(with("degree", json::array({1, 1})),
+         "knots_u has 6 knots; 3 control points along u of degree 1 need 3 + 1 + 1 = 5");
   expect(with("knots_u", "0 0 0 1 1 1"), "\"knots_u\" must be an array of numbers");
   expect(with("knots_v", json::array({0, 0, "1", 1})), "knots_v[2] is not a number");
   expect(with("knots_u", json::array({0, 0, 0.5, 0.2, 1, 1})), "knots_u[3] is smaller than knots_u[2]");

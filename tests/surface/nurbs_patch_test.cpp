@@ -23,7 +23,8 @@ struct JetScale {
   double p = 1, d1 = 1, d2 = 1;
 };
 
-void expect_same_jet(const SurfaceJet& a, const SurfaceJet& b, const JetScale& s, double rel, const std::string& where) {
+void expect_same_jet(const SurfaceJet& a, const SurfaceJet& b, const JetScale& s, double rel,
+                     const std::string& where) {
   EXPECT_LE(distance(a.p, b.p), rel * s.p) << where;
   EXPECT_LE(distance(a.su, b.su), rel * s.d1) << where;
   EXPECT_LE(distance(a.sv, b.sv), rel * s.d1) << where;
@@ -62,7 +63,8 @@ NurbsData random_nurbs(std::mt19937& rng, int p, int q, int rows, int cols, bool
   d.knots_v = knots(q, cols);
   d.control_points.assign(rows, std::vector<Vec3>(cols));
   for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) d.control_points[i][j] = Vec3(10.0 * i + coord(rng) / 5, 10.0 * j + coord(rng) / 5, coord(rng));
+    for (int j = 0; j < cols; ++j)
+      d.control_points[i][j] = Vec3(10.0 * i + coord(rng) / 5, 10.0 * j + coord(rng) / 5, coord(rng));
   if (rational) {
     d.weights.assign(rows, std::vector<double>(cols));
     for (auto& row : d.weights)
@@ -148,10 +150,13 @@ TEST(NurbsPatch, BezierAsBsplineWithInsertedKnotsIsTheSameSurface) {
     for (int a = 0; a <= 40; ++a)
       for (int b = 0; b <= 40; ++b) {
         const double u = a / 40.0, v = b / 40.0;  // includes 0, 1 and the inserted knots 0.2, 0.3, 0.7, 0.8
-        const std::string where = "variant " + std::to_string(k) + " at " + std::to_string(u) + ", " + std::to_string(v);
+        const std::string where =
+            "variant " + std::to_string(k) + " at " + std::to_string(u) + ", " + std::to_string(v);
         EXPECT_LE(distance(patch.point(Vec2(u, v)), bezier.point(u, v)), 1e-12 * scale.p) << where;
         expect_same_jet(patch.jet(Vec2(u, v)), bezier.jet(u, v), scale, 1e-12, where);
-        if (k == 0) expect_same_jet(rational_refined.jet(Vec2(u, v)), rational_reference.jet(Vec2(u, v)), scale, 1e-12, where);
+        if (k == 0) {
+          expect_same_jet(rational_refined.jet(Vec2(u, v)), rational_reference.jet(Vec2(u, v)), scale, 1e-12, where);
+        }
       }
   }
   EXPECT_TRUE(rational_refined.rational());
