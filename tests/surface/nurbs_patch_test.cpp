@@ -220,6 +220,40 @@ TEST(NurbsPatch, DerivativesMatchFiniteDifferencesOnRandomRationalPatches) {
   }
 }
 
+/// The Cox-de Boor recursion as written (N_i,0 the indicator of [t_i, t_i+1), 0/0 = 0): an oracle
+/// that shares nothing with the triangle of A2.2.
+double cox_de_boor(const std::vector<double>& t, int i, int p, double u) {
+  if (p == 0) return t[i] <= u && u < t[i + 1] ? 1.0 : 0.0;
+  double value = 0;
+  if (t[i + p] > t[i]) value += (u - t[i]) / (t[i + p] - t[i]) * cox_de_boor(t, i, p - 1, u);
+  if (t[i + p + 1] > t[i + 1])
+    value += (t[i + p + 1] - u) / (t[i + p + 1] - t[i + 1]) * cox_de_boor(t, i + 1, p - 1, u);
+  return value;
+}
+
+TEST(NurbsPatch, PointsMatchTheCoxDeBoorRecursionForUnclampedAndRepeatedKnots) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const int degrees[][3] = {{1, 2, 1}, {2, 3, 2}, {3, 3, 3}, {4, 2, 2}, {5, 4, 3}};  // p, q, repeat
+  for (const auto& c : degrees) {
+    const NurbsData d = random_nurbs(rng, c[0], c[1], c[0] + 5, c[1] + 4, true, c[2]);
+    const NurbsPatch patch(d);
+    for (int k = 0; k < 50; ++k) {
+      const Vec2 uv = lerp(patch, unit(rng), unit(rng));
+      Vec3 sum = Vec3::Zero();
+      double w = 0;
+      for (size_t i = 0; i < d.control_points.size(); ++i)
+        for (size_t j = 0; j < d.control_points[0].size(); ++j) {
+          const double b = d.weights[i][j] * cox_de_boor(d.knots_u, static_cast<int>(i), c[0], uv.x()) *
+                           cox_de_boor(d.knots_v, static_cast<int>(j), c[1], uv.y());
+          sum += b * d.control_points[i][j];
+          w += b;
+        }
+      EXPECT_LE(distance(patch.point(uv), sum / w), 1e-12 * 100) << c[0] << "x" << c[1];
+    }
+  }
+}
+
 TEST(NurbsPatch, UpperEndOfTheDomainIsTheLimitFromInside) {
   std::mt19937 rng(8);
   const NurbsPatch patch(random_nurbs(rng, 3, 2, 6, 5, true));
@@ -230,6 +264,9 @@ TEST(NurbsPatch, UpperEndOfTheDomainIsTheLimitFromInside) {
                       corner.y() == hi.y() ? corner.y() - eps.y() : corner.y() + eps.y());
     EXPECT_LE(distance(patch.point(corner), patch.point(inside)), 1e-6);
   }
+  // A NaN parameter gives a NaN point, not an index out of range.
+  EXPECT_TRUE(patch.point(Vec2(std::nan(""), lo.y())).hasNaN());
+  EXPECT_TRUE(patch.jet(Vec2(lo.x(), std::nan(""))).p.hasNaN());
   // A clamped patch ends at its corner control points.
   const NurbsPatch cylinder(test::half_cylinder(20, 50));
   EXPECT_LE(distance(cylinder.point(Vec2(1, 1)), Vec3(-20, 50, 0)), 1e-12);
