@@ -49,6 +49,7 @@ class NurbsPatch final : public Face {
   int first_span_u_ = 0, last_span_u_ = 0;       // the first and last non-empty knot spans
   int first_span_v_ = 0, last_span_v_ = 0;
   std::vector<Eigen::Vector4d> homogeneous_;     // (w P, w) row-major, weights scaled to a maximum of 1
+  std::vector<double> reciprocals_u_, reciprocals_v_;  // per span, the basis triangle's 1 / (knot differences)
   Vec2 speed_bound_;
   Box3 hull_box_;
 };

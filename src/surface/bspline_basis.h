@@ -35,7 +35,8 @@ using SpanBasisDerivatives = std::array<SpanBasis, 3>;
 /// the same polynomial piece, extended). The denominators right[r+1] + left[j-r] are
 /// t_{k+r+1} - t_{k+1-j+r} >= t_{k+1} - t_k > 0 for a non-empty span.
 inline void basis_functions(const double* t, int p, int k, double u, SpanBasis& n) {
-  std::array<double, kMaxBsplineDegree + 1> left{}, right{};
+  // Written before they are read (left[j], right[j] at step j): no zeroing, which costs as much as the sums.
+  std::array<double, kMaxBsplineDegree + 1> left, right;
   n[0] = 1;
   for (int j = 1; j <= p; ++j) {
     left[j] = u - t[k + 1 - j];
@@ -50,12 +51,41 @@ inline void basis_functions(const double* t, int p, int k, double u, SpanBasis& 
   }
 }
 
+/// The reciprocals 1 / (t_{k+r+1} - t_{k+1-j+r}) of basis_functions' denominators on span k, for
+/// j = 1..p and r = 0..j-1 at index j (j - 1) / 2 + r: they depend on the knots alone, so a patch
+/// computes them once per span.
+inline constexpr int span_reciprocal_count(int p) { return p * (p + 1) / 2; }
+
+inline void span_reciprocals(const double* t, int p, int k, double* out) {
+  for (int j = 1; j <= p; ++j)
+    for (int r = 0; r < j; ++r) out[j * (j - 1) / 2 + r] = 1.0 / (t[k + r + 1] - t[k + 1 - j + r]);
+}
+
+/// basis_functions with the span's reciprocals precomputed (no division: a division's latency is
+/// most of the triangle's cost).
+inline void basis_functions(const double* t, int p, int k, double u, const double* reciprocals, SpanBasis& n) {
+  std::array<double, kMaxBsplineDegree + 1> left, right;  // written before they are read
+  n[0] = 1;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = u - t[k + 1 - j];
+    right[j] = t[k + j] - u;
+    const double* inverse = reciprocals + j * (j - 1) / 2;
+    double saved = 0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = n[r] * inverse[r];
+      n[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    n[j] = saved;
+  }
+}
+
 /// A2.3: the basis of span k and its derivatives up to order min(2, p) (the second derivatives of a
 /// degree-1 basis are zero). ders[d][r] = d^d N_{k-p+r, p} / du^d.
 inline void basis_function_derivatives(const double* t, int p, int k, double u, SpanBasisDerivatives& ders) {
   constexpr int kN = kMaxBsplineDegree + 1;
   std::array<std::array<double, kN>, kN> ndu;  // upper triangle: basis of degree j; lower: knot differences
-  std::array<double, kN> left{}, right{};
+  std::array<double, kN> left, right;  // written before they are read
   ndu[0][0] = 1;
   for (int j = 1; j <= p; ++j) {
     left[j] = u - t[k + 1 - j];

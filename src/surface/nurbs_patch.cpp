@@ -139,6 +139,17 @@ NurbsPatch::NurbsPatch(NurbsData data, const std::string& origin) : data_(std::m
   }
   rational_ = w_min != w_max;
 
+  // The basis triangle's reciprocal knot differences, span by span (zeros for the empty spans, which
+  // find_span never returns).
+  const auto reciprocals = [](const std::vector<double>& t, int deg, int n, std::vector<double>& out) {
+    const int count = span_reciprocal_count(deg);
+    out.assign(static_cast<size_t>(n) * count, 0.0);
+    for (int k = deg; k < n; ++k)
+      if (t[k] < t[k + 1]) span_reciprocals(t.data(), deg, k, &out[static_cast<size_t>(k) * count]);
+  };
+  reciprocals(data_.knots_u, p, rows_, reciprocals_u_);
+  reciprocals(data_.knots_v, q, cols_, reciprocals_v_);
+
   homogeneous_.reserve(static_cast<size_t>(rows_) * cols_);
   for (int i = 0; i < rows_; ++i)
     for (int j = 0; j < cols_; ++j) {
@@ -172,8 +183,8 @@ Vec3 NurbsPatch::point(const Vec2& uv) const {
   const int ku = find_span(tu, p, rows_, first_span_u_, last_span_u_, uv.x());
   const int kv = find_span(tv, q, cols_, first_span_v_, last_span_v_, uv.y());
   SpanBasis nu, nv;
-  basis_functions(tu, p, ku, uv.x(), nu);
-  basis_functions(tv, q, kv, uv.y(), nv);
+  basis_functions(tu, p, ku, uv.x(), &reciprocals_u_[static_cast<size_t>(ku) * span_reciprocal_count(p)], nu);
+  basis_functions(tv, q, kv, uv.y(), &reciprocals_v_[static_cast<size_t>(kv) * span_reciprocal_count(q)], nv);
   Eigen::Vector4d sum = Eigen::Vector4d::Zero();
   for (int r = 0; r <= p; ++r) {
     const Eigen::Vector4d* row = &homogeneous_[static_cast<size_t>(ku - p + r) * cols_ + (kv - q)];

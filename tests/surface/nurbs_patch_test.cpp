@@ -100,6 +100,12 @@ TEST(BsplineBasis, MatchesTheNurbsBookExamples) {
     EXPECT_NEAR(basis[r], want[0][r], 1e-15);
     for (int d = 0; d < 3; ++d) EXPECT_NEAR(ders[d][r], want[d][r], 1e-14) << d << " " << r;
   }
+  // With the span's reciprocals precomputed: the same values.
+  std::array<double, 16> reciprocals;
+  span_reciprocals(t.data(), p, 4, reciprocals.data());
+  SpanBasis fast;
+  basis_functions(t.data(), p, 4, 2.5, reciprocals.data(), fast);
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(fast[r], want[0][r], 1e-15);
   // Degree 1: the second derivatives are zero, not garbage.
   basis_function_derivatives(t.data() + 1, 1, 3, 2.5, ders);
   EXPECT_EQ(ders[2][0], 0);
