@@ -32,6 +32,7 @@ class NurbsPatch final : public Face {
   explicit NurbsPatch(NurbsData data, const std::string& origin = "");
 
   [[nodiscard]] const NurbsData& data() const { return data_; }
+  /// Weights given and not all equal (equal weights give the polynomial B-spline: kind() "bspline").
   [[nodiscard]] bool rational() const { return rational_; }
 
   [[nodiscard]] Vec2 param_lo() const override;
