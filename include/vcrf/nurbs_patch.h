@@ -32,6 +32,7 @@ class NurbsPatch final : public Face {
   explicit NurbsPatch(NurbsData data, const std::string& origin = "");
 
   [[nodiscard]] const NurbsData& data() const { return data_; }
+  /// Weights given and not all equal (equal weights give the polynomial B-spline: kind() "bspline").
   [[nodiscard]] bool rational() const { return rational_; }
 
   [[nodiscard]] Vec2 param_lo() const override;
@@ -49,6 +50,7 @@ class NurbsPatch final : public Face {
   int first_span_u_ = 0, last_span_u_ = 0;       // the first and last non-empty knot spans
   int first_span_v_ = 0, last_span_v_ = 0;
   std::vector<Eigen::Vector4d> homogeneous_;     // (w P, w) row-major, weights scaled to a maximum of 1
+  std::vector<double> reciprocals_u_, reciprocals_v_;  // per span, the basis triangle's 1 / (knot differences)
   Vec2 speed_bound_;
   Box3 hull_box_;
 };

@@ -23,7 +23,8 @@ struct JetScale {
   double p = 1, d1 = 1, d2 = 1;
 };
 
-void expect_same_jet(const SurfaceJet& a, const SurfaceJet& b, const JetScale& s, double rel, const std::string& where) {
+void expect_same_jet(const SurfaceJet& a, const SurfaceJet& b, const JetScale& s, double rel,
+                     const std::string& where) {
   EXPECT_LE(distance(a.p, b.p), rel * s.p) << where;
   EXPECT_LE(distance(a.su, b.su), rel * s.d1) << where;
   EXPECT_LE(distance(a.sv, b.sv), rel * s.d1) << where;
@@ -62,7 +63,8 @@ NurbsData random_nurbs(std::mt19937& rng, int p, int q, int rows, int cols, bool
   d.knots_v = knots(q, cols);
   d.control_points.assign(rows, std::vector<Vec3>(cols));
   for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) d.control_points[i][j] = Vec3(10.0 * i + coord(rng) / 5, 10.0 * j + coord(rng) / 5, coord(rng));
+    for (int j = 0; j < cols; ++j)
+      d.control_points[i][j] = Vec3(10.0 * i + coord(rng) / 5, 10.0 * j + coord(rng) / 5, coord(rng));
   if (rational) {
     d.weights.assign(rows, std::vector<double>(cols));
     for (auto& row : d.weights)
@@ -98,6 +100,12 @@ TEST(BsplineBasis, MatchesTheNurbsBookExamples) {
     EXPECT_NEAR(basis[r], want[0][r], 1e-15);
     for (int d = 0; d < 3; ++d) EXPECT_NEAR(ders[d][r], want[d][r], 1e-14) << d << " " << r;
   }
+  // With the span's reciprocals precomputed: the same values.
+  std::array<double, 16> reciprocals;
+  span_reciprocals(t.data(), p, 4, reciprocals.data());
+  SpanBasis fast;
+  basis_functions(t.data(), p, 4, 2.5, reciprocals.data(), fast);
+  for (int r = 0; r < 3; ++r) EXPECT_NEAR(fast[r], want[0][r], 1e-15);
   // Degree 1: the second derivatives are zero, not garbage.
   basis_function_derivatives(t.data() + 1, 1, 3, 2.5, ders);
   EXPECT_EQ(ders[2][0], 0);
@@ -148,10 +156,13 @@ TEST(NurbsPatch, BezierAsBsplineWithInsertedKnotsIsTheSameSurface) {
     for (int a = 0; a <= 40; ++a)
       for (int b = 0; b <= 40; ++b) {
         const double u = a / 40.0, v = b / 40.0;  // includes 0, 1 and the inserted knots 0.2, 0.3, 0.7, 0.8
-        const std::string where = "variant " + std::to_string(k) + " at " + std::to_string(u) + ", " + std::to_string(v);
+        const std::string where =
+            "variant " + std::to_string(k) + " at " + std::to_string(u) + ", " + std::to_string(v);
         EXPECT_LE(distance(patch.point(Vec2(u, v)), bezier.point(u, v)), 1e-12 * scale.p) << where;
         expect_same_jet(patch.jet(Vec2(u, v)), bezier.jet(u, v), scale, 1e-12, where);
-        if (k == 0) expect_same_jet(rational_refined.jet(Vec2(u, v)), rational_reference.jet(Vec2(u, v)), scale, 1e-12, where);
+        if (k == 0) {
+          expect_same_jet(rational_refined.jet(Vec2(u, v)), rational_reference.jet(Vec2(u, v)), scale, 1e-12, where);
+        }
       }
   }
   EXPECT_TRUE(rational_refined.rational());
@@ -215,6 +226,40 @@ TEST(NurbsPatch, DerivativesMatchFiniteDifferencesOnRandomRationalPatches) {
   }
 }
 
+/// The Cox-de Boor recursion as written (N_i,0 the indicator of [t_i, t_i+1), 0/0 = 0): an oracle
+/// that shares nothing with the triangle of A2.2.
+double cox_de_boor(const std::vector<double>& t, int i, int p, double u) {
+  if (p == 0) return t[i] <= u && u < t[i + 1] ? 1.0 : 0.0;
+  double value = 0;
+  if (t[i + p] > t[i]) value += (u - t[i]) / (t[i + p] - t[i]) * cox_de_boor(t, i, p - 1, u);
+  if (t[i + p + 1] > t[i + 1])
+    value += (t[i + p + 1] - u) / (t[i + p + 1] - t[i + 1]) * cox_de_boor(t, i + 1, p - 1, u);
+  return value;
+}
+
+TEST(NurbsPatch, PointsMatchTheCoxDeBoorRecursionForUnclampedAndRepeatedKnots) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const int degrees[][3] = {{1, 2, 1}, {2, 3, 2}, {3, 3, 3}, {4, 2, 2}, {5, 4, 3}};  // p, q, repeat
+  for (const auto& c : degrees) {
+    const NurbsData d = random_nurbs(rng, c[0], c[1], c[0] + 5, c[1] + 4, true, c[2]);
+    const NurbsPatch patch(d);
+    for (int k = 0; k < 50; ++k) {
+      const Vec2 uv = lerp(patch, unit(rng), unit(rng));
+      Vec3 sum = Vec3::Zero();
+      double w = 0;
+      for (size_t i = 0; i < d.control_points.size(); ++i)
+        for (size_t j = 0; j < d.control_points[0].size(); ++j) {
+          const double b = d.weights[i][j] * cox_de_boor(d.knots_u, static_cast<int>(i), c[0], uv.x()) *
+                           cox_de_boor(d.knots_v, static_cast<int>(j), c[1], uv.y());
+          sum += b * d.control_points[i][j];
+          w += b;
+        }
+      EXPECT_LE(distance(patch.point(uv), sum / w), 1e-12 * 100) << c[0] << "x" << c[1];
+    }
+  }
+}
+
 TEST(NurbsPatch, UpperEndOfTheDomainIsTheLimitFromInside) {
   std::mt19937 rng(8);
   const NurbsPatch patch(random_nurbs(rng, 3, 2, 6, 5, true));
@@ -225,6 +270,9 @@ TEST(NurbsPatch, UpperEndOfTheDomainIsTheLimitFromInside) {
                       corner.y() == hi.y() ? corner.y() - eps.y() : corner.y() + eps.y());
     EXPECT_LE(distance(patch.point(corner), patch.point(inside)), 1e-6);
   }
+  // A NaN parameter gives a NaN point, not an index out of range.
+  EXPECT_TRUE(patch.point(Vec2(std::nan(""), lo.y())).hasNaN());
+  EXPECT_TRUE(patch.jet(Vec2(lo.x(), std::nan(""))).p.hasNaN());
   // A clamped patch ends at its corner control points.
   const NurbsPatch cylinder(test::half_cylinder(20, 50));
   EXPECT_LE(distance(cylinder.point(Vec2(1, 1)), Vec3(-20, 50, 0)), 1e-12);
