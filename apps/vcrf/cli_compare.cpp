@@ -123,12 +123,12 @@ int run_compare(const std::vector<std::string>& args) {
   warn_if_tool_larger(reference, part_bounds(reference), cutter, false);
   int name_width = 34;  // the input column fits the longest name
   for (const std::string& spec : others) name_width = std::max(name_width, static_cast<int>(spec.size()));
-  const Toolpath ref_path = Planner(*reference_surface, cutter, plan_args.options).plan(footprint, {plan_args.threads, show(reference.name)});
+  const Toolpath ref_path = Planner(*reference_surface, cutter, plan_args.options).plan(footprint, {plan_args.threads, show(reference.name())});
   display.reset();
 
   std::string csv = "input,pass,index,fx,fy,d_drop,d_tilt_deg,d_tip,d_p1,d_p2,status_reference,status_input\n";
   std::printf("vcrf compare: reference %s, %s cutter Ro = %g mm, Ri = %g mm, %zu footprint points\n\n",
-              reference.name.c_str(), std::string(to_string(cutter.kind)).c_str(), cutter.ro, cutter.ri, footprint.size());
+              reference.name().c_str(), std::string(to_string(cutter.kind)).c_str(), cutter.ro, cutter.ri, footprint.size());
   std::printf("%-*s %10s %10s %10s %10s %10s %10s %10s %10s %8s %6s %6s %8s\n", name_width, "input", "edge mm", "drop max",
               "drop mean", "tilt max", "tilt mean", "tip max", "p1 max", "p2 max", "status", "order", "tip-o", "time s");
   double previous_edge = 0, previous_drop = 0, previous_tip = 0;

@@ -22,7 +22,7 @@ constexpr const char* kUsage = R"(Usage: vcrf export --toolpath FILE --out-dir D
                    [--glyph-every N] [--axis-length MM] [--grid MM] [--no-map] [--cells N]
 
 Writes, each as DIR/NAME.vtk (VTK legacy PolyData, ParaView) and DIR/NAME.ply (ASCII PLY, MeshLab):
-  surface     the part's triangles (a Bézier part tessellated into --cells x --cells cells)
+  surface     the part's triangles (each face of a part of faces tessellated into --cells x --cells cells)
   axes        one segment per position from the tip along the axis; cell scalars pass, index, lift
   contacts    p1 and p2 as points; scalars which (1, 2), status, pass, index
   tools       a coarse torus at every --glyph-every-th cut position (0: none)
@@ -49,7 +49,7 @@ int run_export(const std::vector<std::string>& args) {
   desc.add_options()
       ("glyph-every", po::value(&glyph_every)->default_value(glyph_every), "a tool glyph every N cut positions (0: none)")
       ("axis-length", decimal_value(&axis_length), "length of the axis segments, mm")
-      ("cells", po::value(&cells)->default_value(cells), "Bézier parts: cells per side of the surface mesh")
+      ("cells", po::value(&cells)->default_value(cells), "parts of faces: cells per side of each face's surface mesh")
       ("grid", decimal_value(&sim.grid_mm), "height map grid, mm")
       ("no-map", "do not simulate or write the height map")
       ("quiet,q", "print nothing but errors");
@@ -73,7 +73,7 @@ int run_export(const std::vector<std::string>& args) {
   // Every view is made (and every check run) before any file is written, and the files are renamed into
   // place together at the end: a refused or failed export leaves the directory as it was.
   std::vector<std::pair<std::string, ViewerData>> views;
-  views.emplace_back("surface", surface_view(part.mesh ? *part.mesh : tessellate(*part.patch, cells, cells)));
+  views.emplace_back("surface", surface_view(tessellate(part, cells, cells)));
   views.emplace_back("axes", axes_view(path, axis_length));
   views.emplace_back("contacts", contacts_view(path));
   if (glyph_every > 0) views.emplace_back("tools", tool_glyphs_view(path, cutter, glyph_every));

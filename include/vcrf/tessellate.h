@@ -32,6 +32,11 @@ inline constexpr std::int64_t kMaxTessellationTriangles = 50'000'000;
 /// kMaxTessellationTriangles triangles.
 [[nodiscard]] TriangleMesh tessellate(const Part& part, double spacing_mm);
 
+/// The part as one triangle mesh with every face on a cells_u x cells_v grid over its parameter
+/// rectangle (trims as tessellate(part, spacing_mm)); a mesh part as it is.
+/// @throw InputError if a cell count is below 1 or the mesh would be too large.
+[[nodiscard]] TriangleMesh tessellate(const Part& part, int cells_u, int cells_v);
+
 /// The (cells_u + 1) x (cells_v + 1) grid of points S(i / cells_u, j / cells_v), vertex
 /// i * (cells_v + 1) + j, each cell split along its (i, j)-(i + 1, j + 1) diagonal into two triangles.
 /// Every vertex lies exactly on the patch. All triangles share one orientation, chosen so that the

@@ -186,6 +186,17 @@ TriangleMesh tessellate(const Part& part, double spacing_mm) {
   return mesh;
 }
 
+TriangleMesh tessellate(const Part& part, int cells_u, int cells_v) {
+  if (const TriangleMesh* mesh = part.mesh()) return *mesh;
+  check_cells(cells_u, cells_v);
+  const double per_face = 2.0 * cells_u * cells_v;
+  check_size(0, per_face * static_cast<double>(part.faces().size()),
+             std::to_string(cells_u) + " x " + std::to_string(cells_v) + " cells a face");
+  TriangleMesh mesh;
+  for (const PartFace& face : part.faces()) FaceTessellator(face, cells_u, cells_v, mesh).run();
+  return mesh;
+}
+
 TriangleMesh tessellate(const BezierPatch& patch, int cells_u, int cells_v) {
   check_cells(cells_u, cells_v);
   const std::int64_t triangles = 2 * static_cast<std::int64_t>(cells_u) * cells_v;
