@@ -5,8 +5,10 @@
 #include <cmath>
 #include <memory>
 
-#include "support/bezier_split.h"
+#include "support/nurbs_shapes.h"
+#include "support/part_shapes.h"
 #include "vcrf/footprint.h"
+#include "vcrf/nurbs_patch.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
 #include "vcrf/simulate.h"
@@ -40,7 +42,7 @@ TEST(PartSimulate, APatchSplitInFourSimulatesToTheSameHeights) {
   options.grid_mm = 1.0;
   const SimulationReport one = simulate_machining(path, patch, kTorus, options);
   const SimulationReport four =
-      simulate_machining(path, test::part_of_patches(test::split_in_four(patch, 0.47, 0.53)), kTorus, options);
+      simulate_machining(path, test::part_of_patches(test::split_bezier(patch, 0.47, 0.53)), kTorus, options);
   ASSERT_EQ(one.map.nx, four.map.nx);
   ASSERT_EQ(one.map.ny, four.map.ny);
   EXPECT_EQ(one.surface_points, four.surface_points);
@@ -51,6 +53,28 @@ TEST(PartSimulate, APatchSplitInFourSimulatesToTheSameHeights) {
   }
   EXPECT_NEAR(one.gouge.mm, four.gouge.mm, 1e-9);
   EXPECT_NEAR(one.scallop.mm, four.scallop.mm, 1e-9);
+}
+
+TEST(PartSimulate, AnExactNurbsCylinderHasItsClosedFormHeights) {
+  // The half cylinder x^2 + z^2 = 20^2, z >= 0, 0 <= y <= 40: z = sqrt(400 - x^2) wherever |x| < 20.
+  const Part cylinder = Part::of_faces(
+      "cylinder", {PartFace{std::make_shared<NurbsPatch>(test::half_cylinder(20, 40)), {}, "cylinder"}});
+  Toolpath path;
+  ToolPosition p;
+  p.kind = PositionKind::Cut, p.axis = Vec3(0, 0, 1), p.tip = Vec3(0, 20, 40);
+  path.positions = {p};
+  SimulateOptions options;
+  options.grid_mm = 0.5;
+  const SimulationReport r = simulate_machining(path, cylinder, kTorus, options);
+  int checked = 0;
+  for (int j = 0; j < r.map.ny; ++j)
+    for (int i = 0; i < r.map.nx; ++i) {
+      const double x = r.map.x(i);
+      if (std::abs(x) > 19.99) continue;  // the steep flanks: the inversion's 1e-9 in x is worth more in z
+      ++checked;
+      EXPECT_NEAR(r.map.surface_z[r.map.at(i, j)], std::sqrt(400 - x * x), 1e-7) << "x " << x << " y " << r.map.y(j);
+    }
+  EXPECT_GT(checked, 6000);
 }
 
 TEST(PartSimulate, ATrimmedHoleHasNoDesignSurface) {

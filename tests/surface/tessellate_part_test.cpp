@@ -7,7 +7,8 @@
 #include <cmath>
 #include <memory>
 
-#include "support/bezier_split.h"
+#include "support/nurbs_shapes.h"
+#include "support/part_shapes.h"
 
 namespace vcrf {
 namespace {
@@ -62,7 +63,7 @@ TEST(TessellatePart, AnUntrimmedFaceIsTheSpacingTessellationOfThePatch) {
 
 TEST(TessellatePart, FourSubPatchesCoverThePatch) {
   const BezierPatch patch = paper_surface("convex");
-  const Part four = test::part_of_patches(test::split_in_four(patch, 0.47, 0.53));
+  const Part four = test::part_of_patches(test::split_bezier(patch, 0.47, 0.53));
   const TriangleMesh split = tessellate(four, 2.0), whole = tessellate_to_spacing(patch, 2.0);
   double a_split = 0, a_whole = 0;
   for (const auto& t : split.triangles) a_split += area(split, t);

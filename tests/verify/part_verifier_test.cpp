@@ -6,8 +6,10 @@
 #include <cmath>
 #include <memory>
 
-#include "support/bezier_split.h"
+#include "support/nurbs_shapes.h"
+#include "support/part_shapes.h"
 #include "vcrf/footprint.h"
+#include "vcrf/nurbs_patch.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
 #include "vcrf/verifier.h"
@@ -65,7 +67,7 @@ TEST(PartVerifier, APatchSplitInFourVerifiesLikeThePatch) {
   const Toolpath path = planned_on_convex();
   const VerifyOptions vo = positions_and_motion();
   const VerifyReport one = verify_toolpath(path, single_part(patch), kTorus, vo);
-  const VerifyReport four = verify_toolpath(path, test::part_of_patches(test::split_in_four(patch, kSplitU, kSplitV)),
+  const VerifyReport four = verify_toolpath(path, test::part_of_patches(test::split_bezier(patch, kSplitU, kSplitV)),
                                             kTorus, vo);
   // The positions are gouge-free; the motion between them may cut its chord into this convex part
   // (the planner's forward step is not refined here): the point is that both parts say the same.
@@ -81,17 +83,18 @@ TEST(PartVerifier, APatchSplitInFourVerifiesLikeThePatch) {
 TEST(PartVerifier, AGougePlantedOnTheSecondSubPatchIsFoundAndNamed) {
   const BezierPatch patch = paper_surface("convex");
   Toolpath path = planned_on_convex();
-  // Sink one position whose contact lies well inside sub-patch 2, [kSplitU, 1] x [0, kSplitV].
+  // Sink one position whose contact lies well inside sub-patch 2, [0, kSplitU] x [kSplitV, 1]
+  // (split_bezier's order), x < 70.5, y > 79.5.
   int sunk = -1;
   for (int k = 0; k < static_cast<int>(path.positions.size()) && sunk < 0; ++k) {
     const ToolPosition& p = path.positions[k];
-    if (p.kind == PositionKind::Cut && p.p1 && p.p1->x() > 150 * kSplitU + 8 && p.p1->y() < 150 * kSplitV - 8) sunk = k;
+    if (p.kind == PositionKind::Cut && p.p1 && p.p1->x() < 150 * kSplitU - 3 && p.p1->y() > 150 * kSplitV + 8) sunk = k;
   }
   ASSERT_GE(sunk, 0);
   path.positions[sunk].tip.z() -= 0.05;
   const VerifyOptions vo = positions_and_motion();
   const VerifyReport one = verify_toolpath(path, single_part(patch), kTorus, vo);
-  const VerifyReport four = verify_toolpath(path, test::part_of_patches(test::split_in_four(patch, kSplitU, kSplitV)),
+  const VerifyReport four = verify_toolpath(path, test::part_of_patches(test::split_bezier(patch, kSplitU, kSplitV)),
                                             kTorus, vo);
   EXPECT_FALSE(four.passed);
   EXPECT_EQ(four.gouging, 1);
@@ -100,6 +103,41 @@ TEST(PartVerifier, AGougePlantedOnTheSecondSubPatchIsFoundAndNamed) {
   EXPECT_EQ(four.worst_gouge_face, 1);
   EXPECT_NE(format_verify_report(four, vo).find("on sub-patch 2"), std::string::npos) << format_verify_report(four, vo);
   expect_same_reports(one, four);
+}
+
+TEST(PartVerifier, APartOfBezierAndNurbsPiecesVerifiesLikeThePatch) {
+  // The four pieces as faces of two kinds: pieces 2 and 4 written as B-splines, piece 4 with a knot
+  // inserted in each direction (the same surface, another net).
+  const BezierPatch patch = paper_surface("convex");
+  const std::vector<BezierPatch> pieces = test::split_bezier(patch, kSplitU, kSplitV);
+  std::vector<PartFace> faces;
+  faces.push_back(PartFace{std::make_shared<BezierPatch>(pieces[0]), {}, "piece 1"});
+  faces.push_back(PartFace{std::make_shared<NurbsPatch>(test::bezier_as_bspline(pieces[1])), {}, "piece 2"});
+  faces.push_back(PartFace{std::make_shared<BezierPatch>(pieces[2]), {}, "piece 3"});
+  const NurbsData refined = test::insert_knot_v(test::insert_knot_u(test::bezier_as_bspline(pieces[3]), 0.3), 0.6);
+  faces.push_back(PartFace{std::make_shared<NurbsPatch>(refined), {}, "piece 4"});
+  const Part mixed = Part::of_faces("mixed", std::move(faces));
+  const Toolpath path = planned_on_convex();
+  const VerifyOptions vo = positions_and_motion();
+  expect_same_reports(verify_toolpath(path, single_part(patch), kTorus, vo), verify_toolpath(path, mixed, kTorus, vo));
+}
+
+TEST(PartVerifier, AFlatBottomSunkIntoAnExactNurbsCylinderByItsClosedForm) {
+  // The half cylinder x^2 + z^2 = 20^2, z >= 0, 0 <= y <= 40, and a vertical bull-nose whose flat
+  // bottom (radius 1 about x = 0) lies 0.3 below the crest z = 20: the crest (0, y, 20) is the deepest
+  // point, 0.3 inside (D = Ri - 0.3 under the disk), and nothing else is deeper.
+  const Part cylinder =
+      Part::of_faces("cylinder", {PartFace{std::make_shared<NurbsPatch>(test::half_cylinder(20, 40)), {}, "cylinder"}});
+  const Cutter bullnose{CutterKind::Bullnose, 1.0, 1.0};
+  ToolPosition pos;
+  pos.kind = PositionKind::Cut, pos.axis = Vec3(0, 0, 1), pos.tip = Vec3(0, 20, 19.7);
+  pos.p1 = Vec3(20 * std::sin(0.4), 13, 20 * std::cos(0.4));  // on the cylinder
+  Toolpath path;
+  path.positions = {pos};
+  const VerifyReport r = verify_toolpath(path, cylinder, bullnose);
+  EXPECT_NEAR(r.checks[0].max_penetration_mm, 0.3, 1e-9);
+  EXPECT_NEAR(r.checks[0].worst_point.z(), 20, 1e-9);
+  EXPECT_NEAR(r.checks[0].p1_surface_mm, 0, 1e-9);
 }
 
 // ------------------------------------------------------------------------------- a trimmed plane
