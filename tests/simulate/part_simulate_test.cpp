@@ -77,6 +77,45 @@ TEST(PartSimulate, AnExactNurbsCylinderHasItsClosedFormHeights) {
   EXPECT_GT(checked, 6000);
 }
 
+TEST(PartSimulate, OverlappingFacesGiveTheirUpperEnvelope) {
+  // z = 0 over [0, 40]^2 and z = 2 + x / 20 over [10, 30] x [0, 40] above it: the higher counts.
+  const BezierPatch low({{Vec3(0, 0, 0), Vec3(0, 40, 0)}, {Vec3(40, 0, 0), Vec3(40, 40, 0)}});
+  const BezierPatch high({{Vec3(10, 0, 2.5), Vec3(10, 40, 2.5)}, {Vec3(30, 0, 3.5), Vec3(30, 40, 3.5)}});
+  const Part part = Part::of_faces("sheets", {PartFace{std::make_shared<BezierPatch>(low), {}, "low"},
+                                              PartFace{std::make_shared<BezierPatch>(high), {}, "high"}});
+  Toolpath path;
+  ToolPosition p;
+  p.kind = PositionKind::Cut, p.axis = Vec3(0, 0, 1), p.tip = Vec3(20, 20, 30);
+  path.positions = {p};
+  SimulateOptions options;
+  options.grid_mm = 1.0;
+  const SimulationReport r = simulate_machining(path, part, kTorus, options);
+  EXPECT_EQ(r.surface_points, r.grid_points);
+  for (int j = 0; j < r.map.ny; ++j)
+    for (int i = 0; i < r.map.nx; ++i) {
+      const double x = r.map.x(i);
+      const double expected = x >= 10 && x <= 30 ? 2 + x / 20 : 0;
+      EXPECT_NEAR(r.map.surface_z[r.map.at(i, j)], expected, 1e-12) << "x " << x;
+    }
+}
+
+TEST(PartSimulate, AMeshPartIsSimulatedOnItsTriangles) {
+  TriangleMesh mesh;
+  mesh.vertices = {Vec3(0, 0, 0), Vec3(40, 0, 0), Vec3(40, 40, 4), Vec3(0, 40, 4)};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Toolpath path;
+  ToolPosition p;
+  p.kind = PositionKind::Cut, p.axis = Vec3(0, 0, 1), p.tip = Vec3(20, 20, 30);
+  path.positions = {p};
+  SimulateOptions options;
+  options.grid_mm = 2.0;
+  const SimulationReport a = simulate_machining(path, Part::of_mesh("m", mesh), kTorus, options);
+  const SimulationReport b = simulate_machining(path, mesh, kTorus, options);
+  ASSERT_EQ(a.map.surface_z.size(), b.map.surface_z.size());
+  for (std::size_t k = 0; k < a.map.surface_z.size(); ++k) EXPECT_EQ(a.map.surface_z[k], b.map.surface_z[k]);
+  EXPECT_NEAR(a.map.surface_z[a.map.at(a.map.nx / 2, a.map.ny / 2)], 2, 1e-12);  // z = y / 10
+}
+
 TEST(PartSimulate, ATrimmedHoleHasNoDesignSurface) {
   // z = 0 over [0, 40]^2 with the hole of radius 8 about (20, 20) (a 64-gon inscribed in the circle, in
   // parameters: x = 40 u, y = 40 v); one pass of a vertical tool along y = 20 at z = 0.

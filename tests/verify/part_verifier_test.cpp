@@ -216,5 +216,16 @@ TEST(PartVerifier, AMoveAcrossTheHoleGougesOnlyAtTheRims) {
   EXPECT_NEAR(r.moves[0].max_penetration_mm, 0.5, 1e-6);  // the flat bottom over the plane at x <= 16
 }
 
+TEST(PartVerifier, AMeshPartIsVerifiedOnItsTriangles) {
+  TriangleMesh mesh;
+  mesh.vertices = {Vec3(0, 0, 0), Vec3(40, 0, 0), Vec3(40, 40, 0), Vec3(0, 40, 0)};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const Toolpath path = path_of({vertical_cut_at(Vec3(20, 20, -0.25))});
+  const VerifyReport r = verify_toolpath(path, Part::of_mesh("m", mesh), kSmallBullnose);
+  EXPECT_EQ(r.faces, 0);
+  EXPECT_EQ(r.grid_u, 2) << "the mesh verifier's report: its triangles";
+  EXPECT_NEAR(r.checks[0].max_penetration_mm, 0.25, 1e-9);
+}
+
 }  // namespace
 }  // namespace vcrf
