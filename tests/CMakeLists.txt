@@ -29,6 +29,7 @@ add_executable(vcrf_tests
   mesh_verifier_test.cpp
   verify/motion_test.cpp
   verify/part_verifier_test.cpp
+  verify/face_samples_test.cpp
   post/machine_test.cpp
   post/kinematics_test.cpp
   post/gcode_test.cpp

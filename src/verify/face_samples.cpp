@@ -45,6 +45,37 @@ std::optional<std::pair<double, double>> clip_to_rectangle(const Vec2& a, const 
   return std::make_pair(s0, s1);
 }
 
+/// PartFace::contains for the points of a grid, answered by lines: for one v, the u at which each
+/// trimming edge crosses the line v = const (the very expression contains() compares with, so the
+/// answers are the same bit for bit), sorted; a point (u, v) then lies inside iff an odd number of
+/// crossings lie beyond u. O(log crossings) per grid point instead of O(trim vertices).
+class TrimLines {
+ public:
+  /// Crossings of the lines v = v_b for b = 0 .. count - 1.
+  TrimLines(const PartFace& face, const std::vector<double>& vs) : crossings_(vs.size()) {
+    for (std::size_t b = 0; b < vs.size(); ++b) {
+      const double y = vs[b];
+      std::vector<double>& line = crossings_[b];
+      for (const ParamLoop& loop : face.trim)
+        for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+          const Vec2& p = loop[i];
+          const Vec2& q = loop[j];
+          if ((p.y() > y) != (q.y() > y)) line.push_back(p.x() + (y - p.y()) * (q.x() - p.x()) / (q.y() - p.y()));
+        }
+      std::sort(line.begin(), line.end());
+    }
+  }
+  /// Whether u is inside on line b (u within the parameter rectangle).
+  [[nodiscard]] bool inside(std::size_t b, double u) const {
+    const std::vector<double>& line = crossings_[b];
+    const auto beyond = line.end() - std::upper_bound(line.begin(), line.end(), u);  // crossings with u < x
+    return beyond % 2 == 1;
+  }
+
+ private:
+  std::vector<std::vector<double>> crossings_;
+};
+
 }  // namespace
 
 FaceSamples::FaceSamples(const Part& part, double spacing, double bucket_size) {
@@ -80,11 +111,14 @@ FaceSamples::FaceSamples(const Part& part, double spacing, double bucket_size) {
       g.highest_sample_z = std::max(g.highest_sample_z, all.back().p.z());
       ++g.samples;
     };
+    std::vector<double> vs(g.steps_v + 1);
+    for (int b = 0; b <= g.steps_v; ++b) vs[b] = g.parameter(Vec2(0, static_cast<double>(b) / g.steps_v)).y();
+    const TrimLines lines(face, g.trimmed ? vs : std::vector<double>{});  // no lines for an untrimmed face
     for (int a = 0; a <= g.steps_u; ++a)
       for (int b = 0; b <= g.steps_v; ++b) {
         const Vec2 t(static_cast<double>(a) / g.steps_u, static_cast<double>(b) / g.steps_v);
         const Vec2 uv = g.parameter(t);
-        if (g.trimmed && !face.contains(uv)) continue;
+        if (g.trimmed && !lines.inside(b, uv.x())) continue;
         add(t, uv);
       }
     if (!g.trimmed) continue;
