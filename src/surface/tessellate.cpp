@@ -55,9 +55,8 @@ class FaceTessellator {
     grid_uv_.reserve(static_cast<std::size_t>(cells_u + 1) * nv_);
     for (int i = 0; i <= cells_u; ++i)
       for (int j = 0; j <= cells_v; ++j)
-        grid_uv_.push_back(i == cells_u && j == cells_v ? hi
-                           : Vec2(i == cells_u ? hi.x() : lo.x() + (hi.x() - lo.x()) * i / cells_u,
-                                  j == cells_v ? hi.y() : lo.y() + (hi.y() - lo.y()) * j / cells_v));
+        grid_uv_.push_back(Vec2(i == cells_u ? hi.x() : lo.x() + (hi.x() - lo.x()) * i / cells_u,
+                                j == cells_v ? hi.y() : lo.y() + (hi.y() - lo.y()) * j / cells_v));  // the far edges exactly
     inside_.assign(grid_uv_.size(), 1);
     if (trimmed)
       for (std::size_t k = 0; k < grid_uv_.size(); ++k) inside_[k] = face.contains(grid_uv_[k]) ? 1 : 0;
