@@ -5,8 +5,10 @@
 #include <cmath>
 #include <memory>
 
-#include "support/bezier_split.h"
+#include "support/nurbs_shapes.h"
+#include "support/part_shapes.h"
 #include "vcrf/footprint.h"
+#include "vcrf/nurbs_patch.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
 #include "vcrf/simulate.h"
@@ -40,7 +42,7 @@ TEST(PartSimulate, APatchSplitInFourSimulatesToTheSameHeights) {
   options.grid_mm = 1.0;
   const SimulationReport one = simulate_machining(path, patch, kTorus, options);
   const SimulationReport four =
-      simulate_machining(path, test::part_of_patches(test::split_in_four(patch, 0.47, 0.53)), kTorus, options);
+      simulate_machining(path, test::part_of_patches(test::split_bezier(patch, 0.47, 0.53)), kTorus, options);
   ASSERT_EQ(one.map.nx, four.map.nx);
   ASSERT_EQ(one.map.ny, four.map.ny);
   EXPECT_EQ(one.surface_points, four.surface_points);
@@ -51,6 +53,67 @@ TEST(PartSimulate, APatchSplitInFourSimulatesToTheSameHeights) {
   }
   EXPECT_NEAR(one.gouge.mm, four.gouge.mm, 1e-9);
   EXPECT_NEAR(one.scallop.mm, four.scallop.mm, 1e-9);
+}
+
+TEST(PartSimulate, AnExactNurbsCylinderHasItsClosedFormHeights) {
+  // The half cylinder x^2 + z^2 = 20^2, z >= 0, 0 <= y <= 40: z = sqrt(400 - x^2) wherever |x| < 20.
+  const Part cylinder = Part::of_faces(
+      "cylinder", {PartFace{std::make_shared<NurbsPatch>(test::half_cylinder(20, 40)), {}, "cylinder"}});
+  Toolpath path;
+  ToolPosition p;
+  p.kind = PositionKind::Cut, p.axis = Vec3(0, 0, 1), p.tip = Vec3(0, 20, 40);
+  path.positions = {p};
+  SimulateOptions options;
+  options.grid_mm = 0.5;
+  const SimulationReport r = simulate_machining(path, cylinder, kTorus, options);
+  int checked = 0;
+  for (int j = 0; j < r.map.ny; ++j)
+    for (int i = 0; i < r.map.nx; ++i) {
+      const double x = r.map.x(i);
+      if (std::abs(x) > 19.99) continue;  // the steep flanks: the inversion's 1e-9 in x is worth more in z
+      ++checked;
+      EXPECT_NEAR(r.map.surface_z[r.map.at(i, j)], std::sqrt(400 - x * x), 1e-7) << "x " << x << " y " << r.map.y(j);
+    }
+  EXPECT_GT(checked, 6000);
+}
+
+TEST(PartSimulate, OverlappingFacesGiveTheirUpperEnvelope) {
+  // z = 0 over [0, 40]^2 and z = 2 + x / 20 over [10, 30] x [0, 40] above it: the higher counts.
+  const BezierPatch low({{Vec3(0, 0, 0), Vec3(0, 40, 0)}, {Vec3(40, 0, 0), Vec3(40, 40, 0)}});
+  const BezierPatch high({{Vec3(10, 0, 2.5), Vec3(10, 40, 2.5)}, {Vec3(30, 0, 3.5), Vec3(30, 40, 3.5)}});
+  const Part part = Part::of_faces("sheets", {PartFace{std::make_shared<BezierPatch>(low), {}, "low"},
+                                              PartFace{std::make_shared<BezierPatch>(high), {}, "high"}});
+  Toolpath path;
+  ToolPosition p;
+  p.kind = PositionKind::Cut, p.axis = Vec3(0, 0, 1), p.tip = Vec3(20, 20, 30);
+  path.positions = {p};
+  SimulateOptions options;
+  options.grid_mm = 1.0;
+  const SimulationReport r = simulate_machining(path, part, kTorus, options);
+  EXPECT_EQ(r.surface_points, r.grid_points);
+  for (int j = 0; j < r.map.ny; ++j)
+    for (int i = 0; i < r.map.nx; ++i) {
+      const double x = r.map.x(i);
+      const double expected = x >= 10 && x <= 30 ? 2 + x / 20 : 0;
+      EXPECT_NEAR(r.map.surface_z[r.map.at(i, j)], expected, 1e-12) << "x " << x;
+    }
+}
+
+TEST(PartSimulate, AMeshPartIsSimulatedOnItsTriangles) {
+  TriangleMesh mesh;
+  mesh.vertices = {Vec3(0, 0, 0), Vec3(40, 0, 0), Vec3(40, 40, 4), Vec3(0, 40, 4)};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  Toolpath path;
+  ToolPosition p;
+  p.kind = PositionKind::Cut, p.axis = Vec3(0, 0, 1), p.tip = Vec3(20, 20, 30);
+  path.positions = {p};
+  SimulateOptions options;
+  options.grid_mm = 2.0;
+  const SimulationReport a = simulate_machining(path, Part::of_mesh("m", mesh), kTorus, options);
+  const SimulationReport b = simulate_machining(path, mesh, kTorus, options);
+  ASSERT_EQ(a.map.surface_z.size(), b.map.surface_z.size());
+  for (std::size_t k = 0; k < a.map.surface_z.size(); ++k) EXPECT_EQ(a.map.surface_z[k], b.map.surface_z[k]);
+  EXPECT_NEAR(a.map.surface_z[a.map.at(a.map.nx / 2, a.map.ny / 2)], 2, 1e-12);  // z = y / 10
 }
 
 TEST(PartSimulate, ATrimmedHoleHasNoDesignSurface) {
