@@ -100,7 +100,17 @@ add_test(NAME cli_hostile
 # STEP and IGES import: its own binary, the only test code that sees OpenCASCADE (SYSTEM headers, its
 # toolkits linked privately); the tests write their STEP and IGES files through OCCT.
 add_executable(vcrf_cad_import_tests part/cad_import_test.cpp)
+target_include_directories(vcrf_cad_import_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vcrf_cad_import_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(vcrf_cad_import_tests PRIVATE vcrf::core ${VCRF_OCCT_TOOLKITS} TKPrim TKBO TKGeomAlgo
   GTest::gtest GTest::gtest_main vcrf_warnings)
 gtest_discover_tests(vcrf_cad_import_tests DISCOVERY_TIMEOUT 60)
+
+# The CAD parts the command-line tests plan on, written through OCCT (tests/part/write_cad_samples.cpp).
+add_executable(vcrf_write_cad_samples part/write_cad_samples.cpp)
+target_include_directories(vcrf_write_cad_samples PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vcrf_write_cad_samples SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(vcrf_write_cad_samples PRIVATE vcrf::core ${VCRF_OCCT_TOOLKITS} TKGeomAlgo vcrf_warnings)
+add_test(NAME cli_parts
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> WRITE_CAD=$<TARGET_FILE:vcrf_write_cad_samples>
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/parts.sh)

@@ -65,6 +65,7 @@
 #include <TopoDS_Compound.hxx>
 #include <gp_Trsf.hxx>
 
+#include "part/occt_writing.h"
 #include "vcrf/error.h"
 #include "vcrf/nurbs_patch.h"
 
@@ -77,40 +78,16 @@ Vec3 vec(const gp_Pnt& p) { return Vec3(p.X(), p.Y(), p.Z()); }
 Vec3 vec(const gp_Vec& p) { return Vec3(p.X(), p.Y(), p.Z()); }
 gp_Pnt pnt(const Vec3& p) { return gp_Pnt(p.x(), p.y(), p.z()); }
 
-/// OCCT's writers print statistics to std::cout; silenced while they run.
-class QuietOcct {
- public:
-  QuietOcct() : saved_(Message::DefaultMessenger()->Printers()) { Message::DefaultMessenger()->ChangePrinters().Clear(); }
-  ~QuietOcct() { Message::DefaultMessenger()->ChangePrinters() = saved_; }
-
- private:
-  Message_SequenceOfPrinters saved_;
-};
-
 void write_step(const TopoDS_Shape& shape, const fs::path& file, const char* unit = "MM") {
-  const QuietOcct quiet;
-  STEPControl_Controller::Init();  // the writer's model takes its unit when the writer is made
-  Interface_Static::SetCVal("write.step.unit", unit);
-  STEPControl_Writer writer;
-  const IFSelect_ReturnStatus transferred = writer.Transfer(shape, STEPControl_AsIs);
-  const IFSelect_ReturnStatus written = writer.Write(file.string().c_str());
-  Interface_Static::SetCVal("write.step.unit", "MM");
-  ASSERT_EQ(transferred, IFSelect_RetDone);
-  ASSERT_EQ(written, IFSelect_RetDone);
+  ASSERT_NO_THROW(test::write_step(shape, file, unit));
 }
 
 void write_iges(const TopoDS_Shape& shape, const fs::path& file, const char* unit = "MM") {
-  const QuietOcct quiet;
-  IGESControl_Controller::Init();
-  IGESControl_Writer writer(unit, 0);  // faces as trimmed surfaces (entity 144), the usual IGES form
-  ASSERT_TRUE(writer.AddShape(shape));
-  writer.ComputeModel();
-  ASSERT_TRUE(writer.Write(file.string().c_str()));
+  ASSERT_NO_THROW(test::write_iges(shape, file, unit));
 }
 
-/// OCCT's own reading of a file: the oracle's faces, in file order.
 std::vector<TopoDS_Face> occt_faces(const fs::path& file) {
-  const QuietOcct quiet;
+  const test::QuietOcct quiet;
   TopoDS_Shape shape;
   const std::string ext = file.extension().string();
   if (ext == ".step") {

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <memory>
 
+#include "support/nurbs_shapes.h"
+#include "support/part_shapes.h"
 #include "vcrf/bezier_patch.h"
+#include "vcrf/footprint.h"
 #include "vcrf/nurbs_patch.h"
 #include "vcrf/part.h"
 #include "vcrf/patch_surface.h"
@@ -104,6 +107,67 @@ TEST(TrimmedFace, SamplesLieInsideTheTrimOrOnIt) {
     on_hole_edge += std::abs(std::max(std::abs(p.x() - 50), std::abs(p.y() - 50)) - 10) < 1e-9;
   EXPECT_GE(on_hole_edge, 4 * 10) << "the hole's edges are sampled about a spacing apart";
 }
+
+/// The paper's footprint planned on `surface` with tight tolerances.
+Toolpath paper_plan(const PartSurface& surface, const Cutter& cutter) {
+  return Planner(surface, cutter, tight()).plan(make_footprint(paper_footprint()));
+}
+
+/// The same surface written differently plans to the same toolpath: the same statuses, tips within
+/// `tip_mm` and axes within `axis_rad` (the planner converges to its tolerances from other samples).
+void expect_same_toolpath(const Toolpath& a, const Toolpath& b, double tip_mm, double axis_rad) {
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  int differ = 0;
+  for (std::size_t k = 0; k < a.positions.size(); ++k) {
+    const ToolPosition &x = a.positions[k], &y = b.positions[k];
+    const bool same = x.status == y.status && (x.tip - y.tip).norm() < tip_mm && (x.axis - y.axis).norm() < axis_rad &&
+                      x.p2.has_value() == y.p2.has_value();
+    if (!same && ++differ <= 5)
+      ADD_FAILURE() << "position " << k << " at (" << x.footprint.transpose() << "): tips " << x.tip.transpose()
+                    << " / " << y.tip.transpose() << ", tilts " << x.tilt_deg << " / " << y.tilt_deg << ", statuses "
+                    << to_string(x.status) << " / " << to_string(y.status);
+  }
+  EXPECT_EQ(differ, 0);
+}
+
+class SameSurfaceWrittenDifferently : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SameSurfaceWrittenDifferently, SplitIntoFourPatchesPlansTheSameToolpath) {
+  const BezierPatch whole = paper_surface(GetParam());
+  const Cutter cutter{CutterKind::Torus, 6.7, 6.0};
+  const Toolpath reference = paper_plan(PatchSurface(whole, 1.0), cutter);
+  // Cut off the centre lines (where the paper's surfaces are symmetric), so that contacts fall on both
+  // sides of the seams and on them.
+  const Part split = test::part_of_patches(test::split_bezier(whole, 0.37, 0.61));
+  const PatchSurface surface(split.faces(), 1.0);
+  const Toolpath path = paper_plan(surface, cutter);
+  expect_same_toolpath(reference, path, 1e-5, 1e-5);
+  // Each contact is named on the face it lies on: its XY is over that sub-patch's part of the square.
+  int on_each[4] = {0, 0, 0, 0};
+  for (const ToolPosition& p : path.positions) {
+    if (!p.p1) continue;
+    ASSERT_GE(p.p1_face, 0);
+    ++on_each[p.p1_face];
+    const Vec2 uv = p.p1->head<2>() / 150;  // the paper's square: x = 150 u, y = 150 v
+    const int expected = (uv.x() > 0.37 ? 1 : 0) + (uv.y() > 0.61 ? 2 : 0);
+    const bool on_seam = std::abs(uv.x() - 0.37) < 1e-6 || std::abs(uv.y() - 0.61) < 1e-6;
+    if (!on_seam) EXPECT_EQ(p.p1_face, expected) << "P at " << p.p1->transpose();
+  }
+  for (int f = 0; f < 4; ++f) EXPECT_GT(on_each[f], 20) << "face " << f;
+}
+
+TEST_P(SameSurfaceWrittenDifferently, AsABsplineWithInsertedKnotsPlansTheSameToolpath) {
+  const BezierPatch whole = paper_surface(GetParam());
+  const Cutter cutter{CutterKind::Torus, 6.7, 6.0};
+  const Toolpath reference = paper_plan(PatchSurface(whole, 1.0), cutter);
+  NurbsData d = test::bezier_as_bspline(whole);
+  d = test::insert_knot_u(test::insert_knot_u(d, 0.3), 0.3);  // a double interior knot
+  d = test::insert_knot_v(d, 0.55);
+  const Toolpath path = paper_plan(PatchSurface(one_face(std::make_shared<NurbsPatch>(d)), 1.0), cutter);
+  expect_same_toolpath(reference, path, 1e-5, 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperSurfaces, SameSurfaceWrittenDifferently, ::testing::Values("convex", "concave", "saddle"));
 
 }  // namespace
 }  // namespace vcrf
