@@ -69,6 +69,14 @@ class PartSurface {
   /// face continues.
   [[nodiscard]] virtual bool on_edge(int face, const Vec2& param) const;
 
+  /// The same point on another face, where `at` lies on its face's edge and another face continues
+  /// the part there; none otherwise (and always for a surface of one face). A search that ends on a
+  /// shared edge carries on from there in the neighbouring face.
+  [[nodiscard]] virtual std::optional<SurfacePoint> across_edge(const SurfacePoint& at) const {
+    (void)at;
+    return std::nullopt;
+  }
+
   /// Shape at a parameter, where the surface is smooth there (on an edge two faces share, only where
   /// both give the same shape).
   [[nodiscard]] virtual std::optional<LocalShape> local_shape(int face, const Vec2& param) const = 0;

@@ -36,6 +36,7 @@ class PatchSurface final : public PartSurface {
   [[nodiscard]] bool admits(int face, const Vec2& param) const override;
   [[nodiscard]] bool on_edge(int face, const Vec2& param) const override;
   [[nodiscard]] std::optional<LocalShape> local_shape(int face, const Vec2& param) const override;
+  [[nodiscard]] std::optional<SurfacePoint> across_edge(const SurfacePoint& at) const override;
 
   [[nodiscard]] const std::vector<PartFace>& faces() const { return faces_; }
 
@@ -49,7 +50,6 @@ class PatchSurface final : public PartSurface {
   std::vector<PartFace> faces_;
   std::vector<std::unique_ptr<FaceXYInverse>> xy_inverses_;
   std::vector<ParamDomain> domains_;
-  std::vector<Box3> hull_boxes_;
   SampleSet samples_;
   Box3 bounds_;
 };

@@ -230,6 +230,11 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
       out.evaluations += r.evaluations;
     }
     if (!r.reached_centre) {
+      const int before = r.evaluations;
+      r = search_across_edges(surface, r, cost_fn, step_stop_mm, tilt_settle);
+      out.evaluations += r.evaluations - before;
+    }
+    if (!r.reached_centre) {
       r.at = surface.polish(r.at, cost_fn, step_stop_mm);
       r.value = turn(r.at.p);
     }
@@ -334,8 +339,10 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   double centre_z = -kInf;
   SurfacePoint p;
   for (int start : starts(work, opt.starts_per_search)) {
-    SurfaceSearchResult r =
-        search_in_parameters(surface, samples.face_of(start), samples.params[start], drop_cost, step_stop_mm, kDropSettle);
+    SurfaceSearchResult r = search_across_edges(
+        surface,
+        search_in_parameters(surface, samples.face_of(start), samples.params[start], drop_cost, step_stop_mm, kDropSettle),
+        drop_cost, step_stop_mm, kDropSettle);
     report.evaluations += r.evaluations;
     r.at = surface.polish(r.at, drop_cost, step_stop_mm);
     r.value = drop_cost(r.at.p);

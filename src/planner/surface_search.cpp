@@ -43,6 +43,21 @@ SurfaceSearchResult search_in_parameters(const PartSurface& surface, int face, c
   return out;
 }
 
+SurfaceSearchResult search_across_edges(const PartSurface& surface, SurfaceSearchResult found, const PointCost& cost,
+                                        double stop_mm, double value_tolerance) {
+  constexpr int kMaxCrossings = 4;  // a corner where four faces meet is crossed at most this often
+  for (int k = 0; k < kMaxCrossings; ++k) {
+    const std::optional<SurfacePoint> other = surface.across_edge(found.at);
+    if (!other) break;
+    SurfaceSearchResult next = search_in_parameters(surface, other->face, other->param, cost, stop_mm, value_tolerance);
+    found.evaluations += next.evaluations;
+    if (!(next.value < found.value)) break;
+    next.evaluations = found.evaluations;
+    found = next;
+  }
+  return found;
+}
+
 namespace {
 
 /// param = centre + exp(tau) (cos psi, sin psi) * cell: exp(tau) counts cells, each at most cell_mm.

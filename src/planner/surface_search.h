@@ -28,6 +28,11 @@ struct SurfaceSearchResult {
                                                        const Vec3& zone_centre = Vec3::Zero(),
                                                        double zone_radius_mm = 0);
 
+/// Where `found` ended on an edge that another face continues, carries the search on in that face
+/// (and on, across further shared edges, while it improves); `found` otherwise. Evaluations add up.
+[[nodiscard]] SurfaceSearchResult search_across_edges(const PartSurface& surface, SurfaceSearchResult found,
+                                                      const PointCost& cost, double stop_mm, double value_tolerance);
+
 /// Minimises `cost` in polar coordinates (log r, psi) about `centre`, in centre's face, r between r_min_mm and r_max_mm
 /// (measured in parameter cells of at most cell_mm each), from parameter `start`. With
 /// `stop_at_centre` it stops as soon as it reaches r_min_mm (the caller knows the limit there).

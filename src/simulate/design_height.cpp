@@ -17,7 +17,7 @@ constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 FacesHeight::FacesHeight(const Part& part) {
   for (const PartFace& face : part.faces()) {
-    faces_.push_back(OneFace{&face, FaceXYInverse(face), face.surface->hull_box()});
+    faces_.push_back(OneFace{&face, FaceXYInverse(face)});
     bounds_.extend(faces_.back().inverse.bounds().min);
     bounds_.extend(faces_.back().inverse.bounds().max);
   }
@@ -26,7 +26,7 @@ FacesHeight::FacesHeight(const Part& part) {
 double FacesHeight::height(double x, double y) {
   double best = -std::numeric_limits<double>::infinity();
   for (OneFace& f : faces_) {
-    if (x < f.hull.min.x() || x > f.hull.max.x() || y < f.hull.min.y() || y > f.hull.max.y()) {
+    if (!f.inverse.reaches(x, y)) {
       f.last_ok = false;
       continue;
     }

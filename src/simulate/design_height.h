@@ -24,7 +24,7 @@ class DesignHeight {
 /// parameters reach (x, y) inside their trim of z(u, v). Per face, (u, v) with x(u, v) = x, y(u, v) = y
 /// is found by Newton's method (surface/face_xy_inverse.h), from that face's previous answer (grid
 /// points come in rows) or else from the nearest point of its coarse (u, v) grid; then z(u, v) is exact.
-/// A point outside a face's hull box in XY is not asked of it. A face that folds over itself in XY
+/// A point outside a face's (widened) hull box in XY is not asked of it. A face that folds over itself in XY
 /// gives one of its sheets. Not thread-safe (the warm starts).
 class FacesHeight final : public DesignHeight {
  public:
@@ -38,7 +38,6 @@ class FacesHeight final : public DesignHeight {
   struct OneFace {
     const PartFace* face;
     FaceXYInverse inverse;
-    Box3 hull;
     Vec2 last_uv{0, 0};
     bool last_ok = false;
   };

@@ -29,7 +29,10 @@ std::optional<Vec2> invert_xy_from(const Face& face, double x, double y, Vec2 uv
   return std::nullopt;
 }
 
-FaceXYInverse::FaceXYInverse(const PartFace& face) {
+FaceXYInverse::FaceXYInverse(const PartFace& face) : hull_(face.surface->hull_box()) {
+  const Vec3 pad = Vec3::Constant(10 * kXYInverseTolerance);
+  hull_.min -= pad;
+  hull_.max += pad;
   const Vec2 lo = face.surface->param_lo(), hi = face.surface->param_hi();
   for (int i = 0; i <= kCoarseCells; ++i)
     for (int j = 0; j <= kCoarseCells; ++j) {
@@ -41,6 +44,7 @@ FaceXYInverse::FaceXYInverse(const PartFace& face) {
 }
 
 std::optional<Vec2> FaceXYInverse::param_at(const PartFace& face, double x, double y) const {
+  if (!reaches(x, y)) return std::nullopt;
   std::size_t nearest = 0;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < coarse_.size(); ++k) {

@@ -42,7 +42,6 @@ PatchSurface::PatchSurface(std::vector<PartFace> faces, double spacing_mm) : fac
     if (!faces_[f].surface) throw InputError("face " + std::to_string(f) + " has no surface");
     sample_face(f, spacing_mm);
     xy_inverses_.push_back(std::make_unique<FaceXYInverse>(faces_[f]));
-    hull_boxes_.push_back(faces_[f].surface->hull_box());
   }
   if (face_count() == 1) samples_.faces.clear();  // one face: face_of() is 0 for every sample
 }
@@ -119,8 +118,6 @@ PatchSurface::PatchSurface(PatchSurface&&) noexcept = default;
 std::optional<double> PatchSurface::height_at(const Vec2& xy) const {
   std::optional<double> best;
   for (int f = 0; f < face_count(); ++f) {
-    const Box3& box = hull_boxes_[f];
-    if (xy.x() < box.min.x() || xy.x() > box.max.x() || xy.y() < box.min.y() || xy.y() > box.max.y()) continue;
     const std::optional<Vec2> uv = xy_inverses_[f]->param_at(faces_[f], xy.x(), xy.y());
     if (!uv) continue;
     const double z = point(f, *uv).z();
@@ -143,9 +140,7 @@ bool PatchSurface::on_face_edge(int face, const Vec2& param) const {
 std::optional<std::pair<int, Vec2>> PatchSurface::continuation(int face, const Vec3& p) const {
   for (int g = 0; g < face_count(); ++g) {
     if (g == face) continue;
-    const Box3& box = hull_boxes_[g];
-    const Vec3 pad = Vec3::Constant(kSameEdgePointMm);
-    if (((p - box.min).array() < -pad.array()).any() || ((box.max - p).array() < -pad.array()).any()) continue;
+    if (!xy_inverses_[g]->reaches(p.x(), p.y())) continue;
     const std::optional<Vec2> uv = invert_xy_from(*faces_[g].surface, p.x(), p.y(),
                                                   xy_inverses_[g]->param_at(faces_[g], p.x(), p.y())
                                                       .value_or(0.5 * (domains_[g].lo + domains_[g].hi)));
@@ -157,6 +152,13 @@ std::optional<std::pair<int, Vec2>> PatchSurface::continuation(int face, const V
 bool PatchSurface::on_edge(int face, const Vec2& param) const {
   if (!on_face_edge(face, param)) return false;
   return face_count() == 1 || !continuation(face, point(face, param));
+}
+
+std::optional<SurfacePoint> PatchSurface::across_edge(const SurfacePoint& at) const {
+  if (face_count() == 1 || !on_face_edge(at.face, at.param)) return std::nullopt;
+  const auto other = continuation(at.face, at.p);
+  if (!other) return std::nullopt;
+  return this->at(other->first, other->second);
 }
 
 std::optional<LocalShape> PatchSurface::own_shape(int face, const Vec2& param) const {

@@ -17,7 +17,7 @@ for part in convex.step convex_two_faces.step convex_split.json convex_bspline.j
   "$VCRF" plan --surface "$work/$part" "${coarse[@]}" --out "$work/$part.csv" 2> "$work/$part.err" > /dev/null ||
     { cat "$work/$part.err"; fail "plan on $part"; }
 done
-grep -q "unit: mm" "$work/convex.step.err" || { cat "$work/convex.step.err"; fail "the STEP part's unit is not reported"; }
+grep -q "unit: millimetre" "$work/convex.step.err" || { cat "$work/convex.step.err"; fail "the STEP part's unit is not reported"; }
 grep -q "2 faces" "$work/convex_two_faces.step.err" || { cat "$work/convex_two_faces.step.err"; fail "the faces read are not reported"; }
 python3 - "$work"/convex.step.csv "$work"/convex_two_faces.step.csv "$work"/convex_split.json.csv "$work"/convex_bspline.json.csv <<'PY'
 import csv, math, sys
@@ -39,7 +39,9 @@ print(f"ok   the same surface as one STEP face, two STEP faces, four JSON patche
 PY
 
 # 2. Motion on a part of several faces: verify judges positions and motion, and the simulation.
-"$VCRF" plan --surface "$work/convex_split.json" --side-step 15 --forward-step 3 --out "$work/split.json" -q
+# A window across both seams (x = 55.5, y = 91.5) keeps the run short.
+window=(--x-start 35 --x-end 75 --y-start 70 --y-end 110)
+"$VCRF" plan --surface "$work/convex_split.json" "${window[@]}" --side-step 10 --forward-step 3 --out "$work/split.json" -q
 grep -q '"p1_face"' "$work/split.json" || fail "the JSON toolpath does not say which patch each contact is on"
 "$VCRF" verify --toolpath "$work/split.json" --surface "$work/convex_split.json" --simulate > "$work/verify.txt" ||
   { cat "$work/verify.txt"; fail "verify of the multi-patch motion"; }
@@ -51,7 +53,7 @@ echo "ok   multi-patch motion verified: $(head -1 "$work/verify.txt")"
 
 # 3. A trimmed IGES face: the hole (radius 15 mm about (75, 75), a circle of radius 0.1 in the patch's
 #    parameters, x = 150 u, y = 150 v) is never touched, and the motion verifies.
-"$VCRF" plan --surface "$work/convex_holed.igs" --side-step 10 --forward-step 3 --out "$work/holed.csv" 2> "$work/holed.err" > /dev/null ||
+"$VCRF" plan --surface "$work/convex_holed.igs" --x-start 45 --x-end 105 --y-start 55 --y-end 95 --side-step 8 --forward-step 3 --out "$work/holed.csv" 2> "$work/holed.err" > /dev/null ||
   { cat "$work/holed.err"; fail "plan on the holed IGES part"; }
 python3 - "$work/holed.csv" <<'PY'
 import csv, math, sys
@@ -74,7 +76,7 @@ print(f"ok   --faces 1: {len(xs)} contacts, all at x >= 55.5")
 PY
 
 # 5. compare, export and tessellate take any part.
-"$VCRF" compare --reference "$work/convex_split.json" --with "$work/convex.step" --side-step 30 --forward-step 10 > "$work/compare.txt"
+"$VCRF" compare --surface "$work/convex_split.json" --with "$work/convex.step" --side-step 30 --forward-step 10 > "$work/compare.txt"
 "$VCRF" export --toolpath "$work/split.json" --surface "$work/convex_split.json" --out-dir "$work/view" --no-map -q
 [ -s "$work/view/surface.vtk" ] || fail "export wrote no surface"
 "$VCRF" tessellate --surface "$work/convex_holed.igs" --spacing 3 --out "$work/holed.stl" > /dev/null

@@ -122,10 +122,11 @@ void expect_same_toolpath(const Toolpath& a, const Toolpath& b, double tip_mm, d
     const ToolPosition &x = a.positions[k], &y = b.positions[k];
     const bool same = x.status == y.status && (x.tip - y.tip).norm() < tip_mm && (x.axis - y.axis).norm() < axis_rad &&
                       x.p2.has_value() == y.p2.has_value();
-    if (!same && ++differ <= 5)
+    if (!same && ++differ <= 5) {
       ADD_FAILURE() << "position " << k << " at (" << x.footprint.transpose() << "): tips " << x.tip.transpose()
                     << " / " << y.tip.transpose() << ", tilts " << x.tilt_deg << " / " << y.tilt_deg << ", statuses "
                     << to_string(x.status) << " / " << to_string(y.status);
+    }
   }
   EXPECT_EQ(differ, 0);
 }
@@ -149,11 +150,15 @@ TEST_P(SameSurfaceWrittenDifferently, SplitIntoFourPatchesPlansTheSameToolpath) 
     ASSERT_GE(p.p1_face, 0);
     ++on_each[p.p1_face];
     const Vec2 uv = p.p1->head<2>() / 150;  // the paper's square: x = 150 u, y = 150 v
-    const int expected = (uv.x() > 0.37 ? 1 : 0) + (uv.y() > 0.61 ? 2 : 0);
+    const int expected = (uv.x() > 0.37 ? 2 : 0) + (uv.y() > 0.61 ? 1 : 0);  // split_bezier's order
     const bool on_seam = std::abs(uv.x() - 0.37) < 1e-6 || std::abs(uv.y() - 0.61) < 1e-6;
-    if (!on_seam) EXPECT_EQ(p.p1_face, expected) << "P at " << p.p1->transpose();
+    if (!on_seam) {
+      EXPECT_EQ(p.p1_face, expected) << "P at " << p.p1->transpose();
+    }
   }
-  for (int f = 0; f < 4; ++f) EXPECT_GT(on_each[f], 20) << "face " << f;
+  for (int f = 0; f < 4; ++f) {
+    EXPECT_GT(on_each[f], 20) << "face " << f;
+  }
 }
 
 TEST_P(SameSurfaceWrittenDifferently, AsABsplineWithInsertedKnotsPlansTheSameToolpath) {
