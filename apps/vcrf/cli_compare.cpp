@@ -20,7 +20,7 @@ constexpr const char* kUsage = R"(Usage: vcrf compare --surface REFERENCE --with
                     [--cutter torus|bullnose] [--ro MM] [--ri MM] [footprint and accuracy options]
 
 Plans the reference's footprint (the paper's for a built-in surface, else its XY bounds) on the
-reference and on every --with part (a Bézier surface, or a mesh in any format assimp reads), and
+reference and on every --with part (a surface JSON, STEP or IGES part, or a mesh in any format assimp reads), and
 reports how far each result is from the reference's: drop, tilt, first and second contacts. For
 meshes the table gives the mean edge length and the observed order of convergence between
 consecutive --with parts (2 for a difference that shrinks quadratically with the spacing).
@@ -45,12 +45,17 @@ struct Placement {
   }
 };
 
+/// The placement as a similarity. @throw InputError for a scale that is not positive or a non-finite angle.
+Similarity similarity(const Placement& placement) {
+  if (!(placement.scale > 0) || !std::isfinite(placement.scale) || !std::isfinite(placement.rotate_z_deg))
+    throw InputError("--with-scale must be a positive number and --with-rotate-z a finite angle");
+  return Similarity{placement.scale, placement.rotate_z_deg * M_PI / 180, placement.translation()};
+}
+
 /// `part` moved by `placement` (vcrf::moved: exactly, whatever the part's kind).
 Part placed(const Part& part, const Placement& placement) {
   if (placement.identity()) return part;
-  if (!(placement.scale > 0) || !std::isfinite(placement.scale) || !std::isfinite(placement.rotate_z_deg))
-    throw InputError("--with-scale must be a positive number and --with-rotate-z a finite angle");
-  return moved(part, Similarity{placement.scale, placement.rotate_z_deg * M_PI / 180, placement.translation()});
+  return moved(part, similarity(placement));
 }
 
 /// Mean edge length of a mesh, mm (0 for a patch).
@@ -108,7 +113,7 @@ int run_compare(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const Cutter cutter = cutter_args.cutter();
-  (void)placed(Part{}, placement);  // a bad placement is refused before any planning
+  (void)similarity(placement);  // a bad placement is refused before any planning
   settle_sample_spacing(vm, plan_args, cutter);
   // A progress line per input planned, on the terminal only (the table goes to stdout).
   std::unique_ptr<ProgressDisplay> display;

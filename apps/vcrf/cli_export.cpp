@@ -42,7 +42,7 @@ int run_export(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("toolpath", po::value(&toolpath_file)->required(), "toolpath file (CSV or JSON)")
-      ("surface", po::value(&surface_spec)->default_value(surface_spec), "built-in surface name, Bézier JSON file, or mesh file")
+      ("surface", po::value(&surface_spec)->default_value(surface_spec), "built-in surface name, surface JSON file (Bézier, NURBS or a part of patches), STEP/IGES file, or mesh file")
       ("out-dir", po::value(&out_dir)->required(), "directory to write into (created if missing)");
   add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);

@@ -129,8 +129,8 @@ int run_plan(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("surface", po::value(&surface_spec)->default_value(surface_spec),
-       "built-in surface (convex, concave, saddle: the paper's Table 1), a Bézier JSON file "
-       "(docs/file-formats.md) or a mesh file (STL, OBJ, PLY, OFF, 3MF, ...: any format assimp reads)");
+       "built-in surface (convex, concave, saddle: the paper's Table 1), a surface JSON file (Bézier, NURBS "
+       "or a part of patches: docs/file-formats.md), a STEP or IGES file (docs/cad-parts.md) or a mesh file (STL, OBJ, PLY, OFF, 3MF, ...: any format assimp reads)");
   add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
   desc.add_options()

@@ -68,7 +68,7 @@ int run_plot(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("toolpath", po::value(&toolpath_file)->required(), "toolpath file (CSV or JSON)")
-      ("surface", po::value(&surface_spec)->default_value(surface_spec), "built-in surface name, Bézier JSON file, or mesh file")
+      ("surface", po::value(&surface_spec)->default_value(surface_spec), "built-in surface name, surface JSON file (Bézier, NURBS or a part of patches), STEP/IGES file, or mesh file")
       ("out-dir", po::value(&out_dir)->required(), "directory for the PNG and CSV files (created if missing)")
       ("passes", po::value(&passes_text)->default_value(passes_text), "passes whose contacts are drawn, comma separated");
   add_part_options(desc, part_args);

@@ -98,7 +98,7 @@ int run_sweep(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("grid", po::value(&grid_file), "JSON grid file: {\"surface\": [...], \"ri\": [6, 4], ...} (docs/sweep.md)")
-      ("surface", po::value<std::string>(), "surfaces: built-in names (convex, concave, saddle), Bézier JSON or mesh files")
+      ("surface", po::value<std::string>(), "surfaces: built-in names (convex, concave, saddle), surface JSON, STEP/IGES or mesh files")
       ("cutter", po::value<std::string>(), "cutter models: torus, bullnose")
       ("ro", po::value<std::string>(), "major radii Ro, mm")
       ("ri", po::value<std::string>(), "minor radii Ri, mm")

@@ -58,7 +58,8 @@ int run_verify(const std::vector<std::string>& args) {
   desc.add_options()("help,h", "show this help")
       ("toolpath", po::value(&toolpath_file)->required(), "toolpath file (CSV or JSON) to check")
       ("surface", po::value(&surface_spec)->default_value(surface_spec),
-       "built-in surface name, Bézier JSON file, or mesh file (checked on its triangles)");
+       "built-in surface name, surface JSON file (Bézier, NURBS or a part of patches), STEP/IGES file, or mesh "
+       "file (checked on its triangles)");
   add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
   desc.add_options()

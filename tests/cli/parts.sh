@@ -81,10 +81,13 @@ PY
 [ -s "$work/view/surface.vtk" ] || fail "export wrote no surface"
 "$VCRF" tessellate --surface "$work/convex_holed.igs" --spacing 3 --out "$work/holed.stl" > /dev/null
 [ -s "$work/holed.stl" ] || fail "tessellate wrote nothing"
-echo "ok   compare, export and tessellate on CAD parts"
+"$VCRF" plot --toolpath "$work/split.json" --surface "$work/convex_split.json" --passes 0,1 --grid 2 --out-dir "$work/plots" > /dev/null
+[ -s "$work/plots/contacts.png" ] || fail "plot drew no contacts"
+echo "ok   compare, export, plot and tessellate on CAD parts"
 
 # 6. Bad CAD input: a clear message naming the file, exit 2, nothing written.
 failures=0
+set +e  # expect_refusal looks at each exit status itself
 source "$(dirname "$0")/refusal.sh"
 printf 'ISO-10303-21;\nthis is not a STEP file\n' > "$work/garbage.step"
 : > "$work/empty.igs"
