@@ -25,6 +25,7 @@ add_library(vcrf_core
   motion/cut_segments.cpp
   motion/links.cpp
   motion/plan_motion.cpp
+  motion/adaptive_side_step.cpp
   verify/motion.cpp
   motion/segment_refinement.cpp
   verify/penetration.cpp
@@ -35,6 +36,7 @@ add_library(vcrf_core
   simulate/design_height.cpp
   simulate/covered_region.cpp
   simulate/simulate.cpp
+  simulate/ridge.cpp
   io/atomic_file.cpp
   io/file_reading.cpp
   io/surface_io.cpp

@@ -57,6 +57,19 @@ void print_motion(const MotionReport& m) {
                 m.steps_material_left);
 }
 
+void print_scallop(const ScallopReport& s, double target_mm) {
+  std::printf("  scallop        target %g mm: %d passes (%d planned while searching), ridge max %.4f mean %.4f mm%s\n",
+              target_mm, s.passes, s.passes_tried, s.ridge_max_mm, s.ridge_mean_mm,
+              s.target_held ? "" : "  NOT HELD: some pair needs a step below the smallest allowed");
+  std::string steps;
+  char buf[32];
+  for (std::size_t k = 1; k < s.offsets_mm.size(); ++k) {
+    std::snprintf(buf, sizeof buf, "%s%.2f", k > 1 ? " " : "", s.offsets_mm[k] - s.offsets_mm[k - 1]);
+    steps += buf;
+  }
+  std::printf("  side steps     %s mm\n", steps.empty() ? "(one pass)" : steps.c_str());
+}
+
 void print_summary(const Toolpath& path, const std::string& surface, const Cutter& cutter, double seconds,
                    int threads, const std::string& out, const MotionReport* motion) {
   std::map<ContactStatus, int> counts;
@@ -76,6 +89,7 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
   if (motion) {
     std::printf("  positions      %d cut + %d link rows\n", cuts, lifts);
     print_motion(*motion);
+    std::printf("  cutting length %.1f mm\n", cutting_length_mm(path));
   } else {
     std::printf("  positions      %d cut + %d lift\n", cuts, lifts);
   }
@@ -116,6 +130,23 @@ ToolpathProvenance plan_provenance(const Cutter& cutter, const std::string& surf
     p.options[name] = text.str();
   }
   return p;
+}
+
+/// What --scallop reached, in the toolpath's provenance (JSON keeps it): "scallop.*" keys.
+void add_scallop_provenance(const ScallopReport& s, ToolpathProvenance& p) {
+  const auto text = [](double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+  };
+  p.options["scallop.passes"] = std::to_string(s.passes);
+  p.options["scallop.cutting_length_mm"] = text(s.cutting_length_mm);
+  p.options["scallop.ridge_max_mm"] = text(s.ridge_max_mm);
+  p.options["scallop.ridge_mean_mm"] = text(s.ridge_mean_mm);
+  p.options["scallop.target_held"] = s.target_held ? "true" : "false";
+  std::string offsets;
+  for (double a : s.offsets_mm) offsets += (offsets.empty() ? "" : " ") + text(a);
+  p.options["scallop.pass_offsets_mm"] = offsets;
 }
 
 }  // namespace
@@ -164,10 +195,16 @@ int run_plan(const std::vector<std::string>& args) {
   ProgressDisplay progress("vcrf plan", "positions", !vm.count("quiet"));
   const PlanExecution run{plan_args.threads, [&](std::size_t done, std::size_t total) { progress.update(done, total); }};
   MotionReport motion;
+  const bool scallop = vm.count("scallop") > 0;
+  if (scallop && positions_only) throw InputError("--scallop plans motion: it does not go with --positions-only");
+  ScallopReport scallop_report;
   Toolpath path = positions_only ? planner.plan(footprint, run)
+                  : scallop      ? plan_motion_for_scallop(planner, *surface, cutter, motion_options, plan_args.scallop,
+                                                           run, &motion, &scallop_report)
                                  : plan_motion(planner, *surface, cutter, motion_options, run, &motion);
   progress.finish();
   path.provenance = plan_provenance(cutter, surface_spec, vm, positions_only);
+  if (scallop) add_scallop_provenance(scallop_report, path.provenance);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   PostOutcome post_outcome;
   if (post) post_outcome = write_post_output(path, cutter, format, post_args, out);
@@ -175,6 +212,7 @@ int run_plan(const std::vector<std::string>& args) {
   print_post_outcome(post_outcome, "vcrf plan", vm.count("quiet") > 0, std::cout, std::cerr);
   if (!vm.count("quiet")) print_summary(path, part.name, cutter, seconds, resolve_thread_count(plan_args.threads), out,
                                            positions_only ? nullptr : &motion);
+  if (!vm.count("quiet") && scallop) print_scallop(scallop_report, plan_args.scallop.target_mm);
   if (!vm.count("quiet"))
     if (const auto* smooth = dynamic_cast<const SmoothedMeshSurface*>(surface.get()))
       std::printf("  mesh vs model  %.3g mm  (the mesh's largest deviation from its smooth model: contacts can stay off\n"

@@ -66,7 +66,13 @@ void add_motion_options(po::options_description& desc, PlanArgs& a) {
       ("chord-tolerance", po::value(&m.chord_tolerance_mm)->default_value(m.chord_tolerance_mm, "0.001"),
        "positions added until the motion between neighbours stays this close to the part, mm")
       ("min-forward-step", po::value(&m.min_forward_step_mm)->default_value(m.min_forward_step_mm, "0.05"),
-       "no step along a pass is halved below this, mm");
+       "no step along a pass is halved below this, mm")
+      ("scallop", po::value(&a.scallop.target_mm), "choose the side step pass by pass so that the ridge between "
+       "neighbouring passes stays at or below this, mm (docs/scallop.md); --side-step is then not used")
+      ("scallop-sections", po::value(&a.scallop.section_spacing_mm)->default_value(a.scallop.section_spacing_mm, "4"),
+       "--scallop: the ridge is measured on cross sections this far apart along each pass, mm")
+      ("scallop-step-tolerance", po::value(&a.scallop.step_tolerance_mm)->default_value(a.scallop.step_tolerance_mm, "0.1"),
+       "--scallop: each side step is found to within this, mm");
 }
 
 MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& a) {
@@ -91,6 +97,11 @@ MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& a) {
     m.boundary = {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
   }
   m.validate();
+  if (vm.count("scallop")) {
+    if (vm.count("side-step") && !vm["side-step"].defaulted())
+      throw InputError("give --scallop or --side-step, not both: --scallop chooses the side step");
+    a.scallop.validate();
+  }
   return m;
 }
 

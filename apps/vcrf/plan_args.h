@@ -24,6 +24,8 @@ struct PlanArgs {
   MotionOptions motion;
   std::string boundary;       ///< "x,y;x,y;..." or empty
   std::string boundary_file;  ///< one "x,y" a line, or empty
+  /// --scallop: the side step chosen pass by pass for this ridge (docs/scallop.md); target 0: not asked.
+  ScallopOptions scallop{.target_mm = 0};
 };
 
 /// Adds the footprint, accuracy and tilt options.

@@ -76,6 +76,46 @@ struct MotionReport {
                                    const MotionOptions& options, const PlanExecution& run = {},
                                    MotionReport* report = nullptr);
 
+/// The scallop-driven side step (docs/scallop.md): each next pass is placed as far from the one before
+/// as the ridge between the two allows.
+struct ScallopOptions {
+  double target_mm = 0.01;             ///< the ridge between neighbouring passes stays at or below this
+  double step_tolerance_mm = 0.1;      ///< the search for each side step stops within this of the largest
+  double min_side_step_mm = 0.1;       ///< a target not held at this step is reported as not reachable
+  double max_side_step_mm = 0;         ///< 0: the tool's width 2 (Ro + Ri)
+  double section_spacing_mm = 4;       ///< the ridge is measured on cross sections this far apart along a pass
+  double across_spacing_mm = 0.5;      ///< and sampled this finely across before its crests are bisected
+  int max_passes = 2000;               ///< more than this is a target too small for the part, refused
+  /// @throw InputError naming the first bad option.
+  void validate() const;
+};
+
+/// What the scallop-driven planner reached.
+struct ScallopReport {
+  int passes = 0;                  ///< passes written
+  int passes_tried = 0;            ///< passes planned while searching the side steps (written ones included)
+  double cutting_length_mm = 0;    ///< the tip's path length over every cutting segment
+  double ridge_max_mm = 0;         ///< the largest ridge between neighbouring passes (as measured by the search)
+  double ridge_mean_mm = 0;        ///< the mean over every measured cross section
+  bool target_held = true;         ///< false if some pair needed a step below min_side_step_mm and still exceeds it
+  std::vector<double> offsets_mm;  ///< each pass line's offset across the passes (along n)
+  std::vector<double> ridges_mm;   ///< the largest ridge between pass k and k + 1
+};
+
+/// As plan_motion(), but the passes are placed one by one: the first on the region's near edge, each
+/// next one as far across as keeps the ridge with the one before at or below scallop.target_mm along the
+/// whole pass (a bracketing search with false position on the side step, every trial pass planned,
+/// clipped, refined exactly as plan_motion() does and its ridge measured from the two swept passes), the
+/// last on the far edge. options.side_step_mm is not used.
+/// @throw InputError for bad options, a target not held within max_passes, or no segment at all.
+[[nodiscard]] Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part, const Cutter& cutter,
+                                               const MotionOptions& options, const ScallopOptions& scallop,
+                                               const PlanExecution& run = {}, MotionReport* report = nullptr,
+                                               ScallopReport* scallop_report = nullptr);
+
+/// Length of the tip's path over every cutting segment (consecutive cut rows of one pass), mm.
+[[nodiscard]] double cutting_length_mm(const Toolpath& path);
+
 /// The lowest point of the tool solid at a pose (both cutter kinds): the insert-centre circle's lowest
 /// point, Ro sin(tilt) below its centre, less Ri.
 [[nodiscard]] double lowest_tool_z(const Cutter& cutter, const Vec3& tip, const Vec3& axis);

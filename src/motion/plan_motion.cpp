@@ -4,11 +4,8 @@
 #include <memory>
 #include <sstream>
 
-#include "motion/cut_segments.h"
 #include "motion/links.h"
-#include "motion/part_region.h"
-#include "motion/raster_layout.h"
-#include "motion/segment_refinement.h"
+#include "motion/motion_steps.h"
 #include "planner/parallel_chunks.h"
 #include "vcrf/error.h"
 #include "vcrf/motion.h"
@@ -31,20 +28,28 @@ void MotionOptions::validate() const {
   if (!msg.str().empty()) throw InputError(msg.str());
 }
 
-Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutter& cutter,
-                     const MotionOptions& options, const PlanExecution& run, MotionReport* report) {
-  options.validate();
-  const PartRegion region(part, options.boundary);
-  const RasterLayout layout = raster_layout(region, options);
+void RefinedPasses::append(RefinedPasses&& other) {
+  for (auto& s : other.segments) segments.push_back(std::move(s));
+  counts.off_part += other.counts.off_part;
+  counts.edge_contacts += other.counts.edge_contacts;
+  counts.short_segments += other.counts.short_segments;
+  refinement += other.refinement;
+  passes += other.passes;
+  stations += other.stations;
+}
 
+RefinedPasses refine_passes(const Planner& planner, const PartRegion& region, const RasterLayout& layout,
+                            const MotionOptions& options, const PlanExecution& run) {
   std::vector<FootprintPoint> footprint;
   footprint.reserve(layout.stations.size());
   for (std::size_t k = 0; k < layout.stations.size(); ++k)
     footprint.push_back({layout.stations[k].pass, static_cast<int>(k), layout.stations[k].xy, PositionKind::Cut});
   const std::vector<ToolPosition> planned = planner.plan(footprint, run).positions;
 
-  SegmentCounts counts;
-  const std::vector<std::vector<ToolPosition>> stretches = cutting_segments(layout, planned, region, counts);
+  RefinedPasses out;
+  out.passes = layout.passes;
+  out.stations = static_cast<int>(layout.stations.size());
+  const std::vector<std::vector<ToolPosition>> stretches = cutting_segments(layout, planned, region, out.counts);
 
   // Each segment refined on its own, into its own slot: the same toolpath for any thread count.
   SegmentRefinementOptions refine;
@@ -60,14 +65,19 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
                    for (std::size_t k = begin; k < end; ++k)
                      refined[k] = refine_segment(planner, stretches[k], refine, on_part);
                  });
-  std::vector<std::vector<ToolPosition>> segments;
-  SegmentRefinementReport refinement;
   for (RefinedSegment& r : refined) {
-    refinement += r.report;
+    out.refinement += r.report;
     for (auto& s : r.segments)
-      if (s.size() >= 2) segments.push_back(std::move(s));
-      else if (!s.empty()) ++counts.short_segments;
+      if (s.size() >= 2) out.segments.push_back(std::move(s));
+      else if (!s.empty()) ++out.counts.short_segments;
   }
+  return out;
+}
+
+Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const Cutter& cutter,
+                     const MotionOptions& options, MotionReport* report) {
+  const auto& segments = passes.segments;
+  const SegmentRefinementReport& refinement = passes.refinement;
   if (segments.empty())
     throw InputError("no cutting segment remains: every station is off the part, on its edge, or alone");
 
@@ -83,16 +93,24 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
   out.largest_chord_gouge_mm = refinement.largest_chord_gouge_after_mm;
   Toolpath path;
   path.positions = link_segments(segments, cutter, part.bounds().max.z(), options, out.clearance_z_mm);
-  out.passes = layout.passes;
-  out.stations = static_cast<int>(layout.stations.size());
+  out.passes = passes.passes;
+  out.stations = passes.stations;
   out.segments = static_cast<int>(segments.size());
   for (const auto& s : segments) out.cut_positions += static_cast<int>(s.size());
   out.links = out.segments;  // one before each segment (the first from the start), the last retract after
-  out.off_part = counts.off_part;
-  out.edge_contacts = counts.edge_contacts;
-  out.short_segments = counts.short_segments;
+  out.off_part = passes.counts.off_part;
+  out.edge_contacts = passes.counts.edge_contacts;
+  out.short_segments = passes.counts.short_segments;
   if (report) *report = out;
   return path;
+}
+
+Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutter& cutter,
+                     const MotionOptions& options, const PlanExecution& run, MotionReport* report) {
+  options.validate();
+  const PartRegion region(part, options.boundary);
+  const RasterLayout layout = raster_layout(region, options);
+  return link_passes(refine_passes(planner, region, layout, options, run), part, cutter, options, report);
 }
 
 }  // namespace vcrf

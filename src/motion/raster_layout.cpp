@@ -39,20 +39,22 @@ RasterFrame::RasterFrame(double angle_deg) {
   n = Vec2(std::sin(a), -std::cos(a));  // d turned clockwise: +x for passes along +y
 }
 
-RasterLayout raster_layout(const PartRegion& region, const MotionOptions& options) {
-  const RasterFrame frame(options.raster_angle_deg);
-  const Box3& box = region.bounds();
-  // The part's box in the layout's frame (a, t) = (along n, along d).
-  Extent box_a, box_t;
-  for (double x : {box.min.x(), box.max.x()})
-    for (double y : {box.min.y(), box.max.y()}) {
-      box_a.add(frame.n.dot(Vec2(x, y)));
-      box_t.add(frame.d.dot(Vec2(x, y)));
-    }
-  const auto at = [&](double a, double t) -> Vec2 { return a * frame.n + t * frame.d; };
+namespace {
 
-  // 1. The region's extent across the passes: the part's samples inside the boundary, the extreme ones
-  //    bisected outwards (the true extreme lies within a sample spacing of a sample).
+/// The part's box along the passes (along d).
+Extent box_along(const PartRegion& region, const RasterFrame& frame) {
+  const Box3& box = region.bounds();
+  Extent box_t;
+  for (double x : {box.min.x(), box.max.x()})
+    for (double y : {box.min.y(), box.max.y()}) box_t.add(frame.d.dot(Vec2(x, y)));
+  return box_t;
+}
+
+}  // namespace
+
+AcrossExtent across_extent(const PartRegion& region, const RasterFrame& frame) {
+  // The part's samples inside the boundary, the extreme ones bisected outwards (the true extreme lies
+  // within a sample spacing of a sample).
   const SampleSet& samples = region.part().samples();
   const double reach = 2 * samples.spacing_mm + 1e-9;
   Extent across;
@@ -72,39 +74,51 @@ RasterLayout raster_layout(const PartRegion& region, const MotionOptions& option
     across.lo = outwards(lowest, -1), across.hi = outwards(highest, +1);
   }
   if (across.empty()) throw InputError("the boundary lies entirely off the part: no raster pass crosses it");
+  return {across.lo, across.hi};
+}
 
-  // 2. Each pass line's covered stretches.
-  RasterLayout layout;
+std::vector<RasterStation> pass_stations(const PartRegion& region, const MotionOptions& options, double a, int pass) {
+  const RasterFrame frame(options.raster_angle_deg);
+  const Extent box_t = box_along(region, frame);
+  const auto at = [&](double a_, double t) -> Vec2 { return a_ * frame.n + t * frame.d; };
   const double step_t = std::max({options.forward_step_mm / 4, (box_t.hi - box_t.lo) / kLineSamples, 1e-9});
   const double t_lo = box_t.lo - step_t, t_hi = box_t.hi + step_t;
+  const auto covered = [&](double t) { return region.covers(at(a, t)); };
+  std::vector<std::array<double, 2>> stretches;
+  bool inside = false;
+  double start = 0, previous = t_lo;
+  for (double t = t_lo;; t = std::min(t + step_t, t_hi)) {
+    const bool c = covered(t);
+    if (c && !inside) start = bisect_edge(t, previous, covered);
+    if (!c && inside) stretches.push_back({start, bisect_edge(previous, t, covered)});
+    inside = c, previous = t;
+    if (t >= t_hi) break;
+  }
+  if (inside) stretches.push_back({start, t_hi});
+  // Overhang, then merge what now overlaps.
+  std::vector<std::array<double, 2>> merged;
+  for (auto [s0, s1] : stretches) {
+    s0 -= options.overhang_mm, s1 += options.overhang_mm;
+    if (s1 < s0) continue;
+    if (!merged.empty() && s0 <= merged.back()[1]) merged.back()[1] = std::max(merged.back()[1], s1);
+    else merged.push_back({s0, s1});
+  }
+  std::vector<RasterStation> line;
+  for (std::size_t k = 0; k < merged.size(); ++k)
+    for (const double t : evenly_spaced(merged[k][0], merged[k][1], options.forward_step_mm))
+      line.push_back({pass, static_cast<int>(k), at(a, t)});
+  if (options.zigzag && pass % 2 == 1) std::reverse(line.begin(), line.end());
+  return line;
+}
+
+RasterLayout raster_layout(const PartRegion& region, const MotionOptions& options) {
+  const RasterFrame frame(options.raster_angle_deg);
+  const AcrossExtent across = across_extent(region, frame);
+  RasterLayout layout;
   for (const double a : evenly_spaced(across.lo, across.hi, options.side_step_mm)) {
-    const auto covered = [&](double t) { return region.covers(at(a, t)); };
-    std::vector<std::array<double, 2>> stretches;
-    bool inside = false;
-    double start = 0, previous = t_lo;
-    for (double t = t_lo;; t = std::min(t + step_t, t_hi)) {
-      const bool c = covered(t);
-      if (c && !inside) start = bisect_edge(t, previous, covered);
-      if (!c && inside) stretches.push_back({start, bisect_edge(previous, t, covered)});
-      inside = c, previous = t;
-      if (t >= t_hi) break;
-    }
-    if (inside) stretches.push_back({start, t_hi});
-    // Overhang, then merge what now overlaps.
-    std::vector<std::array<double, 2>> merged;
-    for (auto [s0, s1] : stretches) {
-      s0 -= options.overhang_mm, s1 += options.overhang_mm;
-      if (s1 < s0) continue;
-      if (!merged.empty() && s0 <= merged.back()[1]) merged.back()[1] = std::max(merged.back()[1], s1);
-      else merged.push_back({s0, s1});
-    }
-    if (merged.empty()) continue;
-    const int pass = layout.passes++;
-    std::vector<RasterStation> line;
-    for (std::size_t k = 0; k < merged.size(); ++k)
-      for (const double t : evenly_spaced(merged[k][0], merged[k][1], options.forward_step_mm))
-        line.push_back({pass, static_cast<int>(k), at(a, t)});
-    if (options.zigzag && pass % 2 == 1) std::reverse(line.begin(), line.end());
+    std::vector<RasterStation> line = pass_stations(region, options, a, layout.passes);
+    if (line.empty()) continue;
+    ++layout.passes;
     layout.stations.insert(layout.stations.end(), line.begin(), line.end());
     if (layout.stations.size() > static_cast<std::size_t>(kMaxStations))
       throw InputError("the raster has more than " + std::to_string(kMaxStations) + " positions: steps too small?");

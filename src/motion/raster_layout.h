@@ -28,6 +28,20 @@ struct RasterFrame {
   explicit RasterFrame(double angle_deg);
 };
 
+/// The region's extent across the passes, along `n`: the outermost pass lines.
+struct AcrossExtent {
+  double lo = 0, hi = 0;
+};
+
+/// The region's extent across the passes (along `n`) from the part's samples inside it, the extreme
+/// ones bisected outwards (within two sample spacings). @throw InputError when none lies inside.
+[[nodiscard]] AcrossExtent across_extent(const PartRegion& region, const RasterFrame& frame);
+
+/// The stations of the one pass line at `a` along `n`, numbered `pass` (stretches scanned and bisected
+/// as raster_layout() describes); empty when the line misses the region.
+[[nodiscard]] std::vector<RasterStation> pass_stations(const PartRegion& region, const MotionOptions& options,
+                                                       double a, int pass);
+
 /// The region's extent across the passes (along `n`) comes from the part's samples inside it, the
 /// extreme ones bisected outwards (within two sample spacings); then each pass line is scanned at a quarter of the forward step (at most kLineSamples points) and every
 /// change between covered and not covered is bisected to kEdgeTolerance: stretches narrower than the

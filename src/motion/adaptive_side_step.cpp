@@ -1,0 +1,202 @@
+// The scallop-driven side step (docs/scallop.md, "Placing the passes"): passes placed one at a time,
+// each as far from the one before as the ridge between them allows. Every trial pass goes through the
+// same steps as plan_motion (motion/motion_steps.h): stations on its line, planned, clipped to the
+// part, refined; its ridge with the previous pass is measured on the two swept passes (simulate/ridge.h).
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "motion/motion_steps.h"
+#include "simulate/ridge.h"
+#include "vcrf/error.h"
+#include "vcrf/motion.h"
+
+namespace vcrf {
+namespace {
+
+/// How much the side step grows while the target still holds, before bracketing.
+constexpr double kGrowth = 1.1;
+/// False position is kept this fraction of the bracket away from its ends, so the bracket shrinks
+/// geometrically whatever the ridge's shape (a safeguarded regula falsi).
+constexpr double kSafeguard = 0.2;
+
+struct Trial {
+  double step = 0;  ///< from the previous pass's line
+  RefinedPasses pass;
+  RidgeReport ridge;
+  [[nodiscard]] bool usable() const { return !pass.segments.empty(); }
+};
+
+class PassPlacer {
+ public:
+  PassPlacer(const Planner& planner, const PartSurface& part, const Cutter& cutter, const MotionOptions& options,
+             const ScallopOptions& scallop, const PlanExecution& run)
+      : planner_(planner), part_(part), cutter_(cutter), options_(options), scallop_(scallop),
+        run_{run.threads, {}}, region_(part, options.boundary), frame_(options.raster_angle_deg) {
+    ridge_.section_spacing_mm = scallop.section_spacing_mm;
+    ridge_.across_spacing_mm = scallop.across_spacing_mm;
+    ridge_.threads = resolve_thread_count(run.threads);
+  }
+
+  [[nodiscard]] AcrossExtent extent() const { return across_extent(region_, frame_); }
+
+  /// The pass on the line at `a`, numbered `number`, planned, clipped and refined.
+  RefinedPasses plan_pass(double a, int number) {
+    ++tried_;
+    RasterLayout layout;
+    layout.stations = pass_stations(region_, options_, a, number);
+    if (layout.stations.empty()) return {};
+    layout.passes = 1;
+    return refine_passes(planner_, region_, layout, options_, run_);
+  }
+
+  /// The trial `step` beyond `previous` (the pass at `a_previous`), its ridge measured.
+  Trial trial(const RefinedPasses& previous, double a_previous, double step, int number) {
+    Trial t{step, plan_pass(a_previous + step, number), {}};
+    if (!t.usable()) {
+      t.ridge.max_mm = std::numeric_limits<double>::infinity();
+      return t;
+    }
+    t.ridge = estimate_ridge(previous.segments, t.pass.segments, frame_.n, part_, cutter_, ridge_);
+    return t;
+  }
+
+  [[nodiscard]] int tried() const { return tried_; }
+
+ private:
+  const Planner& planner_;
+  const PartSurface& part_;
+  const Cutter& cutter_;
+  const MotionOptions& options_;
+  const ScallopOptions& scallop_;
+  PlanExecution run_;  // the caller's threads; no progress per trial pass
+  PartRegion region_;
+  RasterFrame frame_;
+  RidgeOptions ridge_;
+  int tried_ = 0;
+};
+
+/// The largest step in (0, upper] whose ridge holds the target, to within step_tolerance_mm: grow (or
+/// halve) from `guess` until the target is bracketed, then safeguarded false position on ridge - target.
+Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_previous, double guess, double upper,
+                int number, const ScallopOptions& s, bool& held) {
+  const double target = s.target_mm;
+  std::optional<Trial> ok, fail;
+  Trial t = placer.trial(previous, a_previous, std::min(guess, upper), number);
+  if (t.ridge.holds(target)) {
+    while (t.ridge.holds(target) && t.step < upper) {
+      ok = std::move(t);
+      t = placer.trial(previous, a_previous, std::min(upper, ok->step * kGrowth), number);
+    }
+    if (t.ridge.holds(target)) return t;  // the largest step allowed holds it
+    fail = std::move(t);
+  } else {
+    while (!t.ridge.holds(target)) {
+      fail = std::move(t);
+      const double smaller = fail->step / 2;
+      if (smaller < s.min_side_step_mm) {
+        // The target is out of reach here: keep the smallest step allowed and say so.
+        held = false;
+        return placer.trial(previous, a_previous, s.min_side_step_mm, number);
+      }
+      t = placer.trial(previous, a_previous, smaller, number);
+    }
+    ok = std::move(t);
+  }
+  while (fail->step - ok->step > s.step_tolerance_mm) {
+    const double width = fail->step - ok->step;
+    double step = ok->step + 0.5 * width;
+    const double r_ok = ok->ridge.max_mm, r_fail = fail->ridge.max_mm;
+    if (std::isfinite(r_fail) && r_fail > r_ok)
+      step = ok->step + std::clamp((target - r_ok) / (r_fail - r_ok), kSafeguard, 1 - kSafeguard) * width;
+    Trial m = placer.trial(previous, a_previous, step, number);
+    (m.ridge.holds(target) ? ok : fail) = std::move(m);
+  }
+  return std::move(*ok);
+}
+
+}  // namespace
+
+void ScallopOptions::validate() const {
+  const auto positive = [](double v) { return v > 0 && std::isfinite(v); };
+  if (!positive(target_mm)) throw InputError("the scallop target must be a positive number of mm");
+  if (!positive(step_tolerance_mm)) throw InputError("the side-step tolerance must be a positive number of mm");
+  if (!positive(min_side_step_mm)) throw InputError("the smallest side step must be a positive number of mm");
+  if (!(max_side_step_mm >= 0) || !std::isfinite(max_side_step_mm))
+    throw InputError("the largest side step must be a non-negative number of mm (0: the tool's width)");
+  if (!positive(section_spacing_mm)) throw InputError("the ridge's section spacing must be a positive number of mm");
+  if (!positive(across_spacing_mm)) throw InputError("the ridge's spacing across must be a positive number of mm");
+  if (max_passes < 1) throw InputError("the largest number of passes must be at least 1");
+}
+
+double cutting_length_mm(const Toolpath& path) {
+  double length = 0;
+  for (std::size_t k = 1; k < path.positions.size(); ++k) {
+    const ToolPosition &a = path.positions[k - 1], &b = path.positions[k];
+    if (a.kind == PositionKind::Cut && b.kind == PositionKind::Cut && a.pass == b.pass) length += (b.tip - a.tip).norm();
+  }
+  return length;
+}
+
+Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part, const Cutter& cutter,
+                                 const MotionOptions& options, const ScallopOptions& scallop, const PlanExecution& run,
+                                 MotionReport* report, ScallopReport* scallop_report) {
+  options.validate();
+  scallop.validate();
+  PassPlacer placer(planner, part, cutter, options, scallop, run);
+  const AcrossExtent extent = placer.extent();
+  const double max_step = scallop.max_side_step_mm > 0 ? scallop.max_side_step_mm : 2 * (cutter.ro + cutter.ri);
+  constexpr double kSameLineMm = 1e-9;
+
+  ScallopReport out;
+  std::vector<RefinedPasses> passes;
+  // The first pass on the near edge; where its contacts all lie on the edge (nothing cut), a little inside.
+  double a = extent.lo;
+  passes.push_back(placer.plan_pass(a, 0));
+  for (int k = 0; passes.back().segments.empty() && k < 20 && a < extent.hi; ++k) {
+    a = std::min(extent.hi, a + scallop.step_tolerance_mm);
+    passes.back() = placer.plan_pass(a, 0);
+  }
+  if (passes.back().segments.empty())
+    throw InputError("no cutting segment remains near the region's first edge: every station is off the part or on its edge");
+  out.offsets_mm.push_back(a);
+
+  double guess = max_step / 2;
+  double ridge_sum = 0;
+  int ridge_sections = 0;
+  while (a < extent.hi - kSameLineMm) {
+    if (static_cast<int>(passes.size()) >= scallop.max_passes)
+      throw InputError("the scallop target " + std::to_string(scallop.target_mm) + " mm needs more than " +
+                       std::to_string(scallop.max_passes) + " passes over this part");
+    const int number = static_cast<int>(passes.size());
+    const double remaining = extent.hi - a;
+    std::optional<Trial> chosen;
+    if (remaining <= max_step) {  // the far edge itself, if the ridge with it holds
+      Trial edge = placer.trial(passes.back(), a, remaining, number);
+      if (edge.usable() && edge.ridge.holds(scallop.target_mm)) chosen = std::move(edge);
+    }
+    if (!chosen)
+      chosen = next_pass(placer, passes.back(), a, guess, std::min(max_step, remaining), number, scallop, out.target_held);
+    a += chosen->step;
+    if (!chosen->usable()) break;  // nothing further cuts: the pass before is the last
+    guess = chosen->step;
+    out.offsets_mm.push_back(a);
+    out.ridges_mm.push_back(chosen->ridge.max_mm);
+    out.ridge_max_mm = std::max(out.ridge_max_mm, chosen->ridge.max_mm);
+    ridge_sum += chosen->ridge.mean_mm * chosen->ridge.sections;
+    ridge_sections += chosen->ridge.sections;
+    passes.push_back(std::move(chosen->pass));
+  }
+
+  RefinedPasses all;
+  for (RefinedPasses& p : passes) all.append(std::move(p));
+  Toolpath path = link_passes(all, part, cutter, options, report);
+  out.passes = static_cast<int>(out.offsets_mm.size());
+  out.passes_tried = placer.tried();
+  out.cutting_length_mm = cutting_length_mm(path);
+  out.ridge_mean_mm = ridge_sections > 0 ? ridge_sum / ridge_sections : 0;
+  if (scallop_report) *scallop_report = std::move(out);
+  return path;
+}
+
+}  // namespace vcrf

@@ -1,0 +1,244 @@
+// The ridge between two passes (docs/scallop.md). Each pass's swept envelope on a vertical line comes
+// from the same verify-independent lower sheet as the simulation (simulate/tool_lower_sheet.h): poses
+// sampled along the pass, then a golden-section search in the interpolation parameter around each
+// sampled local minimum near the lowest. On a cross section the lower envelope of the two passes rises
+// from each pass line towards a crest where the two envelopes cross: samples find the crossings, and
+// bisection puts each crest to kCrestToleranceMm.
+#include "simulate/ridge.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "planner/parallel_chunks.h"
+#include "simulate/tool_lower_sheet.h"
+#include "vcrf/error.h"
+#include "vcrf/footprint.h"
+
+namespace vcrf {
+namespace {
+
+constexpr double kInvPhi = 0.6180339887498949;   // 1 / golden ratio
+constexpr double kParameterTolerance = 1e-7;     // golden-section stop, in steps between cuts
+/// Sampled local minima this close to the lowest sample are refined (as the simulation does: the
+/// sampling error of the lowest pose is far below it at any sensible step).
+constexpr double kRefineMarginMm = 0.25;
+constexpr double kCrestToleranceMm = 1e-4;       // bisection of a crossing of the two envelopes
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+simulate::Pose pose_at(const std::vector<ToolPosition>& run, double sigma, double ri) {
+  const int last = static_cast<int>(run.size()) - 1;
+  const int k = std::clamp(static_cast<int>(std::floor(sigma)), 0, std::max(0, last - 1));
+  const double s = last == 0 ? 0.0 : std::clamp(sigma - k, 0.0, 1.0);
+  const Vec3 tip = last == 0 ? run[0].tip : ((1 - s) * run[k].tip + s * run[k + 1].tip).eval();
+  Vec3 axis = last == 0 ? run[0].axis : ((1 - s) * run[k].axis + s * run[k + 1].axis).eval();
+  axis.normalize();
+  const Vec3 c = tip + ri * axis;
+  return {c.x(), c.y(), c.z(), axis.x(), axis.y(), axis.z()};
+}
+
+/// XY distance from `p` to the segment [a, b].
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * ab)).norm();
+}
+
+struct Sample {
+  int run;
+  double sigma, z;
+};
+
+double golden_lowest(const std::vector<ToolPosition>& run, const Cutter& cutter, const Vec2& xy, double a, double b,
+                     double z_known) {
+  const auto f = [&](double sigma) { return simulate::entry_z(cutter, pose_at(run, sigma, cutter.ri), xy.x(), xy.y()); };
+  if (b <= a) return z_known;
+  double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
+  double fc = f(c), fd = f(d);
+  double best = std::min({z_known, fc, fd});
+  while (b - a > kParameterTolerance) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc;
+      c = b - kInvPhi * (b - a);
+      fc = f(c);
+      best = std::min(best, fc);
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + kInvPhi * (b - a);
+      fd = f(d);
+      best = std::min(best, fd);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void RidgeOptions::validate() const {
+  const auto positive = [](double v) { return v > 0 && std::isfinite(v); };
+  if (!positive(section_spacing_mm)) throw InputError("ridge: the section spacing must be a positive number of mm");
+  if (!positive(across_spacing_mm)) throw InputError("ridge: the spacing across must be a positive number of mm");
+  if (!(end_margin_mm >= 0) || !std::isfinite(end_margin_mm))
+    throw InputError("ridge: the end margin must be a non-negative number of mm");
+  if (sub_steps < 1 || sub_steps > 64) throw InputError("ridge: the sub-steps must be 1 to 64");
+}
+
+namespace {
+
+/// pass_envelope_z() with the caller's scratch for the samples (no allocation per point once warm).
+double envelope_z(const PassSweep& pass, const Cutter& cutter, const Vec2& xy, int sub_steps,
+                  std::vector<Sample>& samples) {
+  const double reach = cutter.ro + cutter.ri + 1e-9;  // the shadow's radius about the centre C
+  const auto centre_xy = [&](const ToolPosition& p) -> Vec2 { return (p.tip + cutter.ri * p.axis).head<2>(); };
+  // Candidate samples with the lowest z of their whole solid, a bound below their entry height: taken
+  // lowest first, the rest skipped once the bound cannot come near the lowest entry found.
+  samples.clear();
+  for (int r = 0; r < static_cast<int>(pass.size()); ++r) {
+    const std::vector<ToolPosition>& run = pass[r];
+    double last_sigma = -1;
+    for (int k = 0; k + 1 < static_cast<int>(run.size()); ++k) {
+      if (distance_to_segment(xy, centre_xy(run[k]), centre_xy(run[k + 1])) > reach) continue;
+      for (int j = 0; j <= sub_steps; ++j) {
+        const double sigma = k + static_cast<double>(j) / sub_steps;
+        if (sigma <= last_sigma) continue;
+        samples.push_back({r, sigma, simulate::lowest_z(cutter, pose_at(run, sigma, cutter.ri))});
+        last_sigma = sigma;
+      }
+    }
+  }
+  std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.z < b.z; });
+  double best = kInf;
+  std::size_t evaluated = 0;
+  for (; evaluated < samples.size() && samples[evaluated].z < best + kRefineMarginMm; ++evaluated) {
+    Sample& e = samples[evaluated];
+    e.z = simulate::entry_z(cutter, pose_at(pass[e.run], e.sigma, cutter.ri), xy.x(), xy.y());
+    best = std::min(best, e.z);
+  }
+  samples.resize(evaluated);  // the ones skipped count as higher
+  std::sort(samples.begin(), samples.end(),
+            [](const Sample& a, const Sample& b) { return a.run != b.run ? a.run < b.run : a.sigma < b.sigma; });
+  if (!std::isfinite(best)) return kInf;
+  const double h = 1.0 / sub_steps;
+  double lowest = best;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    if (!(s.z <= best + kRefineMarginMm)) continue;
+    const auto neighbour_lower = [&](std::size_t j, bool strictly) {
+      return samples[j].run == s.run && std::abs(samples[j].sigma - s.sigma) < h + 1e-9 &&
+             (strictly ? samples[j].z < s.z : samples[j].z <= s.z);
+    };
+    if ((i > 0 && neighbour_lower(i - 1, true)) || (i + 1 < samples.size() && neighbour_lower(i + 1, false))) continue;
+    const std::vector<ToolPosition>& run = pass[s.run];
+    const double a = std::max(0.0, s.sigma - h), b = std::min(static_cast<double>(run.size()) - 1, s.sigma + h);
+    lowest = std::min(lowest, golden_lowest(run, cutter, xy, a, b, s.z));
+  }
+  return lowest;
+}
+
+}  // namespace
+
+double pass_envelope_z(const PassSweep& pass, const Cutter& cutter, const Vec2& xy, int sub_steps) {
+  std::vector<Sample> samples;
+  return envelope_z(pass, cutter, xy, sub_steps, samples);
+}
+
+RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& across, const PartSurface& part,
+                           const Cutter& cutter, const RidgeOptions& options) {
+  options.validate();
+  const auto first_cut = [](const PassSweep& pass) -> const ToolPosition& {
+    for (const auto& run : pass)
+      if (!run.empty()) return run.front();
+    throw InputError("ridge: a pass has no cut position");
+  };
+  const Vec2 n = across.normalized();
+  const Vec2 d(-n.y(), n.x());
+  const double offset_a = n.dot(first_cut(a).footprint), offset_b = n.dot(first_cut(b).footprint);
+  const auto along_extent = [&](const PassSweep& pass) {
+    double lo = kInf, hi = -kInf;
+    for (const auto& run : pass)
+      for (const ToolPosition& p : run) lo = std::min(lo, d.dot(p.footprint)), hi = std::max(hi, d.dot(p.footprint));
+    return std::pair{lo, hi};
+  };
+  const auto [lo_a, hi_a] = along_extent(a);
+  const auto [lo_b, hi_b] = along_extent(b);
+  const double t_lo = std::max(lo_a, lo_b) + options.end_margin_mm, t_hi = std::min(hi_a, hi_b) - options.end_margin_mm;
+  RidgeReport report;
+  if (!(t_lo <= t_hi)) return report;
+  const std::vector<double> sections = t_hi - t_lo < 1e-9 ? std::vector<double>{t_lo}
+                                                          : evenly_spaced(t_lo, t_hi, options.section_spacing_mm);
+  const PartSurface& design = part.clearance_surface() ? *part.clearance_surface() : part;
+  const double gap = offset_b - offset_a;
+  const int samples = std::max(2, static_cast<int>(std::ceil(std::abs(gap) / options.across_spacing_mm)));
+
+  struct SectionResult {
+    double ridge = -kInf;
+    Vec2 where{0, 0};
+    int uncut = 0;
+  };
+  std::vector<SectionResult> results(sections.size());
+  for_each_chunk(sections.size(), std::max(1, options.threads), {}, [] { return std::make_unique<std::vector<Sample>>(); },
+                 [&](std::vector<Sample>& scratch, std::size_t begin, std::size_t end) {
+                   for (std::size_t s = begin; s < end; ++s) {
+                     SectionResult& out = results[s];
+                     const auto at = [&](double u) -> Vec2 { return (offset_a + u * gap) * n + sections[s] * d; };
+                     struct Point {
+                       bool valid = false;
+                       double surface = 0, ea = kInf, eb = kInf;
+                     };
+                     const auto evaluate = [&](double u) {
+                       Point p;
+                       const Vec2 xy = at(u);
+                       const std::optional<double> z = design.height_at(xy);
+                       if (!z) return p;
+                       p.valid = true, p.surface = *z;
+                       p.ea = envelope_z(a, cutter, xy, options.sub_steps, scratch);
+                       p.eb = envelope_z(b, cutter, xy, options.sub_steps, scratch);
+                       return p;
+                     };
+                     const auto record = [&](const Point& p, double u) {
+                       if (!p.valid) return;
+                       const double env = std::min(p.ea, p.eb);
+                       if (!std::isfinite(env)) ++out.uncut;
+                       const double h = std::isfinite(env) ? env - p.surface : kInf;
+                       if (h > out.ridge) out.ridge = h, out.where = at(u);
+                     };
+                     Point previous;
+                     double previous_u = 0;
+                     for (int k = 0; k <= samples; ++k) {
+                       const double u = static_cast<double>(k) / samples;
+                       const Point p = evaluate(u);
+                       record(p, u);
+                       const bool both = p.valid && previous.valid && std::isfinite(p.ea) && std::isfinite(p.eb) &&
+                                         std::isfinite(previous.ea) && std::isfinite(previous.eb);
+                       if (k > 0 && both && (previous.ea - previous.eb) * (p.ea - p.eb) < 0) {
+                         // A crest between the samples: bisect where the envelopes cross.
+                         double u0 = previous_u, u1 = u;
+                         const double sign0 = previous.ea - previous.eb;
+                         Point mid;
+                         while ((u1 - u0) * std::abs(gap) > kCrestToleranceMm) {
+                           const double um = 0.5 * (u0 + u1);
+                           mid = evaluate(um);
+                           if (!mid.valid || !std::isfinite(mid.ea) || !std::isfinite(mid.eb)) break;
+                           ((mid.ea - mid.eb) * sign0 > 0 ? u0 : u1) = um;
+                           record(mid, um);
+                         }
+                       }
+                       previous = p, previous_u = u;
+                     }
+                   }
+                 });
+  double sum = 0;
+  int counted = 0;
+  for (const SectionResult& r : results) {
+    report.uncut_points += r.uncut;
+    if (r.ridge == -kInf) continue;
+    ++report.sections;
+    if (r.ridge > report.max_mm || report.sections == 1) report.max_mm = r.ridge, report.where = r.where;
+    if (std::isfinite(r.ridge)) sum += r.ridge, ++counted;
+  }
+  report.mean_mm = counted > 0 ? sum / counted : 0;
+  return report;
+}
+
+}  // namespace vcrf

@@ -1,0 +1,54 @@
+// The ridge (scallop) left between two adjacent passes, from the swept envelope of each pass on cross
+// sections across them (docs/scallop.md, "The ridge between two passes"). Independent of the full
+// simulation (vcrf/simulate.h), which its tests compare it with.
+#pragma once
+
+#include <vector>
+
+#include "vcrf/cutter.h"
+#include "vcrf/geometry.h"
+#include "vcrf/part_surface.h"
+#include "vcrf/toolpath.h"
+
+namespace vcrf {
+
+/// One pass as the tool sweeps it: its cutting segments, each a run of consecutive cut positions (tip and
+/// axis interpolated linearly between them, the axis renormalised, as the simulation and the posts do).
+using PassSweep = std::vector<std::vector<ToolPosition>>;
+
+struct RidgeOptions {
+  double section_spacing_mm = 4;    ///< cross sections along the passes (both ends of the common stretch included)
+  double across_spacing_mm = 0.5;   ///< samples across, between the passes, before the crossings are bisected
+  double end_margin_mm = 0;         ///< sections start this far inside the stretch both passes cover
+  int sub_steps = 2;                ///< poses sampled per step between cuts before the lowest is refined
+  int threads = 1;                  ///< sections in parallel (the result does not depend on it)
+  /// @throw InputError naming the first bad option.
+  void validate() const;
+};
+
+struct RidgeReport {
+  double max_mm = 0;   ///< the largest ridge over the sections (+inf if a point between them is not cut)
+  double mean_mm = 0;  ///< the mean of each section's largest ridge (over the sections with a ridge)
+  Vec2 where{0, 0};    ///< XY of the largest
+  int sections = 0;    ///< sections with design surface between the passes
+  int uncut_points = 0;  ///< points between the passes, on the surface, under neither pass's tool
+  [[nodiscard]] bool holds(double target_mm) const { return max_mm <= target_mm; }
+};
+
+/// Height of the lower of the two passes' swept envelopes above the design surface, on cross sections
+/// (lines along `across`, the unit XY direction from pass `a` to pass `b`), at section_spacing along the
+/// stretch both passes' footprints cover; on each section, samples between the two pass lines, and every
+/// crossing of the two envelopes (where the ridge's crest lies) bisected. Only these two passes are swept:
+/// the ridge between neighbours, not what a third pass might still cut. Thread-safe; deterministic.
+/// @throw InputError for bad options or a pass without a cut.
+[[nodiscard]] RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& across,
+                                         const PartSurface& part, const Cutter& cutter,
+                                         const RidgeOptions& options = {});
+
+/// The lowest point of the solid swept along `pass` on the vertical line through `xy` (+inf when no pose
+/// of the pass is over it): sampled poses, then a golden-section search around every sampled local
+/// minimum near the lowest (sampled poses are taken lowest solid first, and the rest skipped once the
+/// lowest point of their solid lies kRefineMarginMm above the lowest entry found).
+[[nodiscard]] double pass_envelope_z(const PassSweep& pass, const Cutter& cutter, const Vec2& xy, int sub_steps = 2);
+
+}  // namespace vcrf
