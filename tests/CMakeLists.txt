@@ -33,6 +33,8 @@ add_executable(vcrf_tests
   post/motion_replay_test.cpp
   simulate/tool_lower_sheet_test.cpp
   simulate/simulate_test.cpp
+  simulate/ridge_test.cpp
+  motion/adaptive_side_step_test.cpp
   io/viewer_export_test.cpp
   sweep/sweep_grid_test.cpp
   sweep/sweep_shard_test.cpp

@@ -144,7 +144,11 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
   options.validate();
   scallop.validate();
   PassPlacer placer(planner, part, cutter, options, scallop, run);
-  const AcrossExtent extent = placer.extent();
+  // The outermost lines a hair inside the extent: a line exactly on a straight edge of the boundary
+  // polygon is inside or outside it by rounding, station by station.
+  constexpr double kEdgeInsetMm = 1e-6;
+  AcrossExtent extent = placer.extent();
+  if (extent.hi - extent.lo > 4 * kEdgeInsetMm) extent.lo += kEdgeInsetMm, extent.hi -= kEdgeInsetMm;
   const double max_step = scallop.max_side_step_mm > 0 ? scallop.max_side_step_mm : 2 * (cutter.ro + cutter.ri);
   constexpr double kSameLineMm = 1e-9;
 

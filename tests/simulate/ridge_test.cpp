@@ -1,0 +1,112 @@
+// The ridge between two passes (simulate/ridge.h) against the closed form on a plane and against the
+// full simulation (vcrf/simulate.h) on a paper surface.
+#include "simulate/ridge.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vcrf/bezier_patch.h"
+#include "vcrf/motion.h"
+#include "vcrf/patch_surface.h"
+#include "vcrf/planner.h"
+#include "vcrf/simulate.h"
+
+namespace vcrf {
+namespace {
+
+constexpr double kRo = 6.7, kRi = 6.0;
+const Cutter kTorus{CutterKind::Torus, kRo, kRi};
+
+BezierPatch plane() { return BezierPatch({{Vec3(-20, -2, 0), Vec3(-20, 40, 0)}, {Vec3(40, -2, 0), Vec3(40, 40, 0)}}); }
+
+/// One pass along y at x, y = 0, 2, ..., 38, the axis leant by `lead` towards +y, resting on z = 0.
+PassSweep pass_on_plane(double x, double lead) {
+  const Vec3 t(0, std::sin(lead), std::cos(lead));
+  std::vector<ToolPosition> run;
+  for (int k = 0; k <= 19; ++k) {
+    ToolPosition p;
+    p.footprint = Vec2(x, 2.0 * k);
+    const Vec3 c(x, 2.0 * k, kRo * std::sin(lead) + kRi);
+    p.tip = c - kRi * t, p.axis = t;
+    p.p1 = c + kRo * Vec3(0, std::cos(lead), -std::sin(lead)) - Vec3(0, 0, kRi);  // the circle's lowest point
+    run.push_back(p);
+  }
+  return {run};
+}
+
+TEST(Ridge, VerticalTorusOnPlaneIsTheInsertArcAtHalfTheStep) {
+  const PatchSurface part(plane(), 1.0);
+  for (const double step : {13.5, 16.0, 20.0}) {
+    RidgeOptions options;
+    options.end_margin_mm = 8;  // away from the pass ends, where the swept solid rounds off
+    const RidgeReport r = estimate_ridge(pass_on_plane(0, 0), pass_on_plane(step, 0), Vec2(1, 0), part, kTorus, options);
+    const double half = step / 2 - kRo;
+    const double expected = kRi - std::sqrt(kRi * kRi - half * half);
+    EXPECT_NEAR(r.max_mm, expected, 1e-7) << step;
+    EXPECT_NEAR(r.mean_mm, expected, 1e-7) << step;
+    EXPECT_NEAR(r.where.x(), step / 2, 1e-3) << step;
+    EXPECT_GT(r.sections, 4);
+    EXPECT_EQ(r.uncut_points, 0);
+  }
+}
+
+TEST(Ridge, LeantTorusOnPlaneMatchesTheSimulation) {
+  const double lead = 20 * M_PI / 180, step = 15;
+  const PatchSurface part(plane(), 1.0);
+  RidgeOptions options;
+  options.end_margin_mm = 8;
+  const RidgeReport r =
+      estimate_ridge(pass_on_plane(0, lead), pass_on_plane(step, lead), Vec2(1, 0), part, kTorus, options);
+  Toolpath path;
+  for (int pass = 0; pass < 2; ++pass) {
+    const PassSweep sweep = pass_on_plane(pass * step, lead);
+    for (ToolPosition p : sweep[0]) p.pass = pass, path.positions.push_back(p);
+  }
+  SimulateOptions sim;
+  sim.grid_mm = 0.125;  // the crest at x = 7.5 is a grid line
+  sim.edge_margin_mm = 0;
+  const SimulationReport s = simulate_machining(path, plane(), kTorus, sim);
+  EXPECT_NEAR(r.max_mm, s.scallop.mm, 1e-6);
+  EXPECT_GT(r.max_mm, 0.05);  // a real ridge, not the flat bottom
+}
+
+TEST(Ridge, TwoPlannedPassesOnTheConcaveSurfaceMatchTheSimulation) {
+  const BezierPatch patch = paper_surface("concave");
+  const PatchSurface part(patch, 1.0);
+  const Planner planner(part, kTorus);
+  MotionOptions motion;
+  motion.side_step_mm = 12;
+  motion.boundary = {Vec2(60, 50), Vec2(72, 50), Vec2(72, 80), Vec2(60, 80)};
+  MotionReport report;
+  const Toolpath path = plan_motion(planner, part, kTorus, motion, {}, &report);
+  ASSERT_EQ(report.passes, 2);
+  PassSweep a, b;
+  for (const ToolPosition& p : path.positions)
+    if (p.kind == PositionKind::Cut) {
+      PassSweep& pass = p.pass == 0 ? a : b;
+      if (pass.empty()) pass.emplace_back();
+      pass.back().push_back(p);
+    }
+  RidgeOptions options;
+  options.section_spacing_mm = 0.5;
+  options.end_margin_mm = 6;
+  const RidgeReport r = estimate_ridge(a, b, Vec2(1, 0), part, kTorus, options);
+
+  SimulateOptions sim;
+  sim.grid_mm = 0.2;
+  const SimulationReport s = simulate_machining(path, patch, kTorus, sim);
+  double simulated = 0;  // between the pass lines, on the stretch the sections cover
+  for (int j = 0; j < s.map.ny; ++j)
+    for (int i = 0; i < s.map.nx; ++i) {
+      const double x = s.map.x(i), y = s.map.y(j);
+      if (x < 60 || x > 72 || y < 56 || y > 74) continue;
+      simulated = std::max(simulated, s.map.height(s.map.at(i, j)));
+    }
+  ASSERT_GT(simulated, 1e-3);
+  // The sections are 0.5 mm apart and the grid 0.2 mm: each misses a little of the other's crest.
+  EXPECT_NEAR(r.max_mm, simulated, 0.05 * simulated + 2e-4);
+}
+
+}  // namespace
+}  // namespace vcrf
