@@ -1,10 +1,12 @@
 // vcrf verify: checks a toolpath against a surface and a cutter with the independent verifier, and
 // with --simulate also simulates the machined surface (scallops and gouges between positions).
+#include <cstdio>
 #include <iostream>
 
 #include "cli_common.h"
 #include "commands.h"
 #include "progress_display.h"
+#include "vcrf/error.h"
 #include "vcrf/simulate.h"
 #include "vcrf/toolpath_io.h"
 #include "vcrf/verifier.h"
@@ -14,7 +16,7 @@ namespace {
 
 constexpr const char* kUsage = R"(Usage: vcrf verify --toolpath FILE [--surface NAME|FILE] [--cutter torus|bullnose] [--ro MM] [--ri MM]
                    [--tolerance MM] [--sample-spacing MM] [--positions-only]
-                   [--simulate [--grid MM] [--sub-steps N] [--map FILE.csv]]
+                   [--simulate [--grid MM] [--sub-steps N] [--map FILE.csv] [--scallop MM]]
 
 Checks a toolpath (CSV or JSON) against the surface and the cutter solid, without the planner's ray
 code: dense sampling around each pose, refinement of the worst point, exact penetration depth.
@@ -31,7 +33,9 @@ consecutive cut positions) and measures, on an XY grid, the lowest point of the 
 design surface: the largest scallop (material left, in the region between the first and last pass)
 and the largest gouge, with where they are, over the whole part and away from its edges
 (docs/simulation.md). A simulated gouge deeper than the tolerance in the machined region also fails
-the verdict (exit 1), unless --positions-only. --map writes the height map as CSV.)";
+the verdict (exit 1), unless --positions-only. --map writes the height map as CSV. --scallop H also
+judges the largest scallop away from the part's edges against the target H (docs/scallop.md): a
+larger one fails the verdict.)";
 
 /// The largest surface_z - envelope_z over the grid points of the machined region (-inf if none).
 MapExtreme covered_gouge(const HeightMap& map) {
@@ -43,6 +47,21 @@ MapExtreme covered_gouge(const HeightMap& map) {
       if (map.covered[k] && gouge > worst.mm) worst = MapExtreme{gouge, Vec2(map.x(i), map.y(j)), map.pass[k]};
     }
   return worst;
+}
+
+/// "scallop target: PASSED|FAILED ..." for the largest scallop at least the edge margin inside the part.
+std::string scallop_verdict(const SimulationReport& r, double target_mm) {
+  char line[256];
+  if (!r.interior_scallop.found()) {
+    std::snprintf(line, sizeof line, "scallop target %g mm: FAILED: no machined grid point lies %g mm inside the part\n",
+                  target_mm, r.edge_margin_mm);
+    return line;
+  }
+  const bool held = r.interior_scallop.mm <= target_mm;
+  std::snprintf(line, sizeof line, "scallop target %g mm: %s: largest scallop %.6f mm at least %g mm inside the part (%.0f %% of the target)\n",
+                target_mm, held ? "PASSED" : "FAILED", r.interior_scallop.mm, r.edge_margin_mm,
+                100 * r.interior_scallop.mm / target_mm);
+  return line;
 }
 
 }  // namespace
@@ -74,6 +93,8 @@ int run_verify(const std::vector<std::string>& args) {
       ("sub-steps", po::value(&sim.sub_steps)->default_value(sim.sub_steps),
        "--simulate: poses sampled per step before the lowest is refined")
       ("map", po::value(&map_file), "--simulate: write the height map to this CSV file")
+      ("scallop", po::value<double>(), "--simulate: the scallop target, mm: the largest scallop away from the part's "
+       "edges must not exceed it")
       ("quiet,q", "print only PASS or FAIL (the exit code says the same: 0 or 1)");
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
@@ -92,6 +113,10 @@ int run_verify(const std::vector<std::string>& args) {
   verifying.finish();
   bool passed = report.passed;
   std::string simulation_text;
+  if (vm.count("scallop") && !vm.count("simulate"))
+    throw InputError("--scallop judges the simulated surface: give --simulate too");
+  if (vm.count("scallop") && !(vm["scallop"].as<double>() > 0))
+    throw InputError("--scallop must be a positive number of mm");
   if (vm.count("simulate") || !map_file.empty()) {
     ProgressDisplay display("simulating", "rows", !quiet);
     const SimulateProgress progress = [&](std::size_t done, std::size_t total) { display.update(done, total); };
@@ -101,6 +126,11 @@ int run_verify(const std::vector<std::string>& args) {
     if (!map_file.empty()) write_height_map_csv(simulated.map, map_file);
     simulation_text = format_simulation_report(simulated, sim);
     if (!map_file.empty()) simulation_text += "  height map       written to " + map_file + "\n";
+    if (vm.count("scallop")) {
+      const std::string verdict = scallop_verdict(simulated, vm["scallop"].as<double>());
+      if (verdict.find("FAILED") != std::string::npos) passed = false;
+      simulation_text += verdict;
+    }
     const MapExtreme gouge = covered_gouge(simulated.map);
     if (vm.count("simulate") && opt.check_motion && gouge.mm > opt.tolerance_mm) {
       passed = false;

@@ -95,9 +95,16 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
       fail = std::move(t);
       const double smaller = fail->step / 2;
       if (smaller < s.min_side_step_mm) {
-        // The target is out of reach here: keep the smallest step allowed and say so.
+        // The target is out of reach here whatever the step: the ridge at the smallest step is left by
+        // something else (a pass's own profile, a blended stretch). Say so, and place the pass as far as
+        // keeps the side step's own share within the target on top of that.
         held = false;
-        return placer.trial(previous, a_previous, s.min_side_step_mm, number);
+        Trial smallest = placer.trial(previous, a_previous, s.min_side_step_mm, number);
+        if (!smallest.usable() || !std::isfinite(smallest.ridge.max_mm)) return smallest;
+        ScallopOptions relaxed = s;
+        relaxed.target_mm = smallest.ridge.max_mm + s.target_mm;
+        bool ignored = true;
+        return next_pass(placer, previous, a_previous, guess, upper, number, relaxed, ignored);
       }
       t = placer.trial(previous, a_previous, smaller, number);
     }

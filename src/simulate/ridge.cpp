@@ -154,10 +154,19 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
   const Vec2 n = across.normalized();
   const Vec2 d(-n.y(), n.x());
   const double offset_a = n.dot(first_cut(a).footprint), offset_b = n.dot(first_cut(b).footprint);
+  // Along each pass, the stretch both its footprints and its contacts cover: beyond the outermost contact
+  // the tool touches nothing, and past the last footprint its solid rounds off; what is left there (a
+  // pass ending inside the part) is the pass end's, not the side step's.
   const auto along_extent = [&](const PassSweep& pass) {
-    double lo = kInf, hi = -kInf;
+    double lo = kInf, hi = -kInf, contact_lo = kInf, contact_hi = -kInf;
     for (const auto& run : pass)
-      for (const ToolPosition& p : run) lo = std::min(lo, d.dot(p.footprint)), hi = std::max(hi, d.dot(p.footprint));
+      for (const ToolPosition& p : run) {
+        const double t = d.dot(p.footprint);
+        lo = std::min(lo, t), hi = std::max(hi, t);
+        for (const auto& c : {p.p1, p.p2})
+          if (c) contact_lo = std::min(contact_lo, d.dot(c->head<2>())), contact_hi = std::max(contact_hi, d.dot(c->head<2>()));
+      }
+    if (contact_lo <= contact_hi) lo = std::max(lo, contact_lo), hi = std::min(hi, contact_hi);
     return std::pair{lo, hi};
   };
   const auto [lo_a, hi_a] = along_extent(a);
@@ -168,8 +177,26 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
   const std::vector<double> sections = t_hi - t_lo < 1e-9 ? std::vector<double>{t_lo}
                                                           : evenly_spaced(t_lo, t_hi, options.section_spacing_mm);
   const PartSurface& design = part.clearance_surface() ? *part.clearance_surface() : part;
-  const double gap = offset_b - offset_a;
-  const int samples = std::max(2, static_cast<int>(std::ceil(std::abs(gap) / options.across_spacing_mm)));
+  // Across each section the passes touch the part at their contacts, not on their footprint lines: the
+  // ridge between them lies from pass a's contact farthest towards b to pass b's contact nearest a (the
+  // stations nearest the section). What lies behind a pass's contacts belongs to the pair before it.
+  const bool a_first = offset_a <= offset_b;
+  const auto contact_across = [&](const PassSweep& pass, double t, bool farthest) {
+    const ToolPosition* nearest = nullptr;
+    double best = kInf;
+    for (const auto& run : pass)
+      for (const ToolPosition& p : run)
+        if (const double dist = std::abs(d.dot(p.footprint) - t); dist < best) best = dist, nearest = &p;
+    double v = n.dot(nearest->footprint);
+    if (nearest->p1) {
+      v = n.dot(nearest->p1->head<2>());
+      if (nearest->p2) {
+        const double q = n.dot(nearest->p2->head<2>());
+        v = farthest == a_first ? std::max(v, q) : std::min(v, q);
+      }
+    }
+    return v;
+  };
 
   struct SectionResult {
     double ridge = -kInf;
@@ -181,7 +208,11 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
                  [&](std::vector<Sample>& scratch, std::size_t begin, std::size_t end) {
                    for (std::size_t s = begin; s < end; ++s) {
                      SectionResult& out = results[s];
-                     const auto at = [&](double u) -> Vec2 { return (offset_a + u * gap) * n + sections[s] * d; };
+                     const double from = contact_across(a, sections[s], true), to = contact_across(b, sections[s], false);
+                     const double gap = to - from;
+                     const int samples =
+                         std::max(2, static_cast<int>(std::ceil(std::abs(gap) / options.across_spacing_mm)));
+                     const auto at = [&](double u) -> Vec2 { return (from + u * gap) * n + sections[s] * d; };
                      struct Point {
                        bool valid = false;
                        double surface = 0, ea = kInf, eb = kInf;

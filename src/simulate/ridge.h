@@ -19,7 +19,7 @@ using PassSweep = std::vector<std::vector<ToolPosition>>;
 struct RidgeOptions {
   double section_spacing_mm = 4;    ///< cross sections along the passes (both ends of the common stretch included)
   double across_spacing_mm = 0.5;   ///< samples across, between the passes, before the crossings are bisected
-  double end_margin_mm = 0;         ///< sections start this far inside the stretch both passes cover
+  double end_margin_mm = 0;         ///< sections start this far inside the stretch both passes' contacts cover
   int sub_steps = 2;                ///< poses sampled per step between cuts before the lowest is refined
   int threads = 1;                  ///< sections in parallel (the result does not depend on it)
   /// @throw InputError naming the first bad option.
@@ -37,7 +37,10 @@ struct RidgeReport {
 
 /// Height of the lower of the two passes' swept envelopes above the design surface, on cross sections
 /// (lines along `across`, the unit XY direction from pass `a` to pass `b`), at section_spacing along the
-/// stretch both passes' footprints cover; on each section, samples between the two pass lines, and every
+/// stretch both passes' footprints and contacts cover (beyond a pass's outermost contact its tool touches
+/// nothing and past its last footprint its solid rounds off: what is left there is the pass end's, which
+/// no side step changes); on each section, samples from pass a's
+/// contact farthest towards b to b's contact nearest a (of the stations nearest the section), and every
 /// crossing of the two envelopes (where the ridge's crest lies) bisected. Only these two passes are swept:
 /// the ridge between neighbours, not what a third pass might still cut. Thread-safe; deterministic.
 /// @throw InputError for bad options or a pass without a cut.

@@ -93,19 +93,35 @@ TEST(Ridge, TwoPlannedPassesOnTheConcaveSurfaceMatchTheSimulation) {
   options.end_margin_mm = 6;
   const RidgeReport r = estimate_ridge(a, b, Vec2(1, 0), part, kTorus, options);
 
+  // The region every section's interval spans: from pass a's farthest contact towards b (over all its
+  // stations) to b's nearest contact, along the stretch the sections cover.
+  double inner_from = -1e9, inner_to = 1e9, t_lo = -1e9, t_hi = 1e9;
+  for (const PassSweep* pass : {&a, &b}) {
+    double lo = 1e9, hi = -1e9;
+    for (const ToolPosition& p : pass->front()) {
+      lo = std::min({lo, p.footprint.y(), p.p1->y()}), hi = std::max({hi, p.footprint.y(), p.p1->y()});
+      const double far = p.p2 ? std::max(p.p1->x(), p.p2->x()) : p.p1->x();
+      const double near = p.p2 ? std::min(p.p1->x(), p.p2->x()) : p.p1->x();
+      if (pass == &a) inner_from = std::max(inner_from, far);
+      else inner_to = std::min(inner_to, near);
+    }
+    t_lo = std::max(t_lo, lo), t_hi = std::min(t_hi, hi);
+  }
   SimulateOptions sim;
-  sim.grid_mm = 0.2;
+  sim.grid_mm = 0.1;
   const SimulationReport s = simulate_machining(path, patch, kTorus, sim);
-  double simulated = 0;  // between the pass lines, on the stretch the sections cover
+  double inner = 0, near_crest = 0;
   for (int j = 0; j < s.map.ny; ++j)
     for (int i = 0; i < s.map.nx; ++i) {
-      const double x = s.map.x(i), y = s.map.y(j);
-      if (x < 60 || x > 72 || y < 56 || y > 74) continue;
-      simulated = std::max(simulated, s.map.height(s.map.at(i, j)));
+      const double x = s.map.x(i), y = s.map.y(j), h = s.map.height(s.map.at(i, j));
+      if (x >= inner_from && x <= inner_to && y >= t_lo + 6 && y <= t_hi - 6) inner = std::max(inner, h);
+      if ((Vec2(x, y) - r.where).norm() <= 0.25) near_crest = std::max(near_crest, h);
     }
-  ASSERT_GT(simulated, 1e-3);
-  // The sections are 0.5 mm apart and the grid 0.2 mm: each misses a little of the other's crest.
-  EXPECT_NEAR(r.max_mm, simulated, 0.05 * simulated + 2e-4);
+  ASSERT_GT(r.max_mm, 1e-3);
+  // The sections are 0.5 mm apart and the grid 0.1 mm: each misses a little of the other's crest.
+  const double tolerance = 0.05 * r.max_mm + 2e-4;
+  EXPECT_LE(inner, r.max_mm + tolerance);
+  EXPECT_NEAR(near_crest, r.max_mm, tolerance);
 }
 
 }  // namespace

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# vcrf plan --scallop and vcrf verify --simulate --scallop, as a user runs them, on a strip of the
+# paper's concave surface (coarse sections for CI speed): the target is held in the simulated surface,
+# the JSON provenance reports what was reached, the verifier passes, and bad combinations are refused.
+set -euo pipefail
+: "${VCRF:?set VCRF to the vcrf binary}"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+strip='40,60;100,60;100,74;40,74'
+"$VCRF" plan --surface concave --scallop 0.02 --scallop-sections 3 --boundary "$strip" -o "$work/s.json" > "$work/plan.txt"
+grep -q "scallop        target 0.02 mm" "$work/plan.txt" || fail "no scallop summary line"
+grep -q "cutting length" "$work/plan.txt" || fail "no cutting length line"
+python3 - "$work/s.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))["provenance"]["options"]
+passes, ridge = int(p["scallop.passes"]), float(p["scallop.ridge_max_mm"])
+assert passes >= 3, passes
+assert 0 < ridge <= 0.02, ridge
+assert float(p["scallop.cutting_length_mm"]) > passes * 10
+offsets = [float(a) for a in p["scallop.pass_offsets_mm"].split()]
+assert len(offsets) == passes and abs(offsets[0] - 40) < 1e-3 and abs(offsets[-1] - 100) < 1e-3, offsets
+print("scallop.sh: %d passes, ridge %.4f mm, steps %s" % (passes, ridge, [round(b - a, 2) for a, b in zip(offsets, offsets[1:])]))
+PY
+"$VCRF" verify --toolpath "$work/s.json" --surface concave --simulate --grid 0.25 --scallop 0.021 > "$work/verify.txt" \
+  || { cat "$work/verify.txt"; fail "verify --simulate --scallop 0.021 failed"; }
+grep -q "scallop target 0.021 mm: PASSED" "$work/verify.txt" || fail "no scallop verdict line"
+# A target the toolpath does not hold fails the verdict (exit 1).
+set +e
+"$VCRF" verify --toolpath "$work/s.json" --surface concave --simulate --grid 0.5 --scallop 0.002 --positions-only > "$work/tight.txt"
+rc=$?
+set -e
+[ "$rc" = 1 ] || fail "a scallop target not held should exit 1, got $rc"
+grep -q "scallop target 0.002 mm: FAILED" "$work/tight.txt" || fail "no FAILED scallop line"
+# Refusals: exit 2 with a message.
+for args in "--scallop 0.01 --side-step 5" "--scallop -1" "--scallop 0.01 --positions-only"; do
+  set +e
+  "$VCRF" plan --surface concave $args -o "$work/bad.json" > /dev/null 2> "$work/err.txt"
+  rc=$?
+  set -e
+  [ "$rc" = 2 ] || fail "plan $args should exit 2, got $rc"
+  [ -s "$work/err.txt" ] || fail "plan $args: no message"
+done
+echo "scallop.sh: OK"
