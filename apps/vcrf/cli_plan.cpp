@@ -60,7 +60,12 @@ void print_motion(const MotionReport& m) {
 void print_scallop(const ScallopReport& s, double target_mm) {
   std::printf("  scallop        target %g mm: %d passes (%d planned while searching), ridge max %.4f mean %.4f mm%s\n",
               target_mm, s.passes, s.passes_tried, s.ridge_max_mm, s.ridge_mean_mm,
-              s.target_held ? "" : "  NOT HELD: some pair needs a step below the smallest allowed");
+              s.target_held ? "" : "  NOT HELD everywhere (below)");
+  if (s.last_strip_mm > 0)
+    std::printf("  not held       the last pass leaves %.4f mm inside its own strip (between its contacts; no pass after it)\n",
+                s.last_strip_mm);
+  else if (!s.target_held)
+    std::printf("  not held       some pair leaves more than the target even at the smallest side step\n");
   std::string steps;
   char buf[32];
   for (std::size_t k = 1; k < s.offsets_mm.size(); ++k) {
@@ -144,6 +149,7 @@ void add_scallop_provenance(const ScallopReport& s, ToolpathProvenance& p) {
   p.options["scallop.ridge_max_mm"] = text(s.ridge_max_mm);
   p.options["scallop.ridge_mean_mm"] = text(s.ridge_mean_mm);
   p.options["scallop.target_held"] = s.target_held ? "true" : "false";
+  p.options["scallop.last_strip_mm"] = text(s.last_strip_mm);
   std::string offsets;
   for (double a : s.offsets_mm) offsets += (offsets.empty() ? "" : " ") + text(a);
   p.options["scallop.pass_offsets_mm"] = offsets;

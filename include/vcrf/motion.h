@@ -97,7 +97,10 @@ struct ScallopReport {
   double cutting_length_mm = 0;    ///< the tip's path length over every cutting segment
   double ridge_max_mm = 0;         ///< the largest ridge between neighbouring passes (as measured by the search)
   double ridge_mean_mm = 0;        ///< the mean over every measured cross section
-  bool target_held = true;         ///< false if some pair needed a step below min_side_step_mm and still exceeds it
+  /// false if some pair needed a step below min_side_step_mm and still exceeds it, or the last pass's own
+  /// strip (between its contacts: no pass after it) leaves more than the target
+  bool target_held = true;
+  double last_strip_mm = 0;        ///< the ridge inside the last pass's own strip, when it exceeds the target
   std::vector<double> offsets_mm;  ///< each pass line's offset across the passes (along n)
   std::vector<double> ridges_mm;   ///< the largest ridge between pass k and k + 1
 };

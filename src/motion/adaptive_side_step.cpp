@@ -4,6 +4,7 @@
 // part, refined; its ridge with the previous pass is measured on the two swept passes (simulate/ridge.h).
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <optional>
 
 #include "motion/motion_steps.h"
@@ -19,6 +20,8 @@ constexpr double kGrowth = 1.1;
 /// False position is kept this fraction of the bracket away from its ends, so the bracket shrinks
 /// geometrically whatever the ridge's shape (a safeguarded regula falsi).
 constexpr double kSafeguard = 0.2;
+/// Pass lines this close across are the same line.
+constexpr double kSameLineMm = 1e-9;
 
 struct Trial {
   double step = 0;  ///< from the previous pass's line
@@ -50,14 +53,23 @@ class PassPlacer {
     return refine_passes(planner_, region_, layout, options_, run_);
   }
 
+  /// The far edge's line: a pass there is the last.
+  void set_last_line(double a) { last_line_ = a; }
+
+  /// The passes placed before the previous one whose tools still reach its strip (set before each search).
+  void set_earlier(std::vector<const PassSweep*> earlier) { earlier_ = std::move(earlier); }
+
   /// The trial `step` beyond `previous` (the pass at `a_previous`), its ridge measured.
-  Trial trial(const RefinedPasses& previous, double a_previous, double step, int number) {
+  /// A pass on the far edge's line is the last one: its own strip is judged too, unless `own_strip` is false.
+  Trial trial(const RefinedPasses& previous, double a_previous, double step, int number, bool own_strip = true) {
     Trial t{step, plan_pass(a_previous + step, number), {}};
     if (!t.usable()) {
       t.ridge.max_mm = std::numeric_limits<double>::infinity();
       return t;
     }
-    t.ridge = estimate_ridge(previous.segments, t.pass.segments, frame_.n, part_, cutter_, ridge_);
+    RidgeOptions ridge = ridge_;
+    ridge.b_is_last = own_strip && a_previous + step >= last_line_ - kSameLineMm;  // nothing after it cuts its strip
+    t.ridge = estimate_ridge(previous.segments, t.pass.segments, frame_.n, part_, cutter_, ridge, earlier_);
     return t;
   }
 
@@ -73,6 +85,8 @@ class PassPlacer {
   PartRegion region_;
   RasterFrame frame_;
   RidgeOptions ridge_;
+  std::vector<const PassSweep*> earlier_;
+  double last_line_ = std::numeric_limits<double>::infinity();
   int tried_ = 0;
 };
 
@@ -81,6 +95,11 @@ class PassPlacer {
 Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_previous, double guess, double upper,
                 int number, const ScallopOptions& s, bool& held) {
   const double target = s.target_mm;
+  if (upper <= s.min_side_step_mm) {  // no room for a search: the far edge, a hair away
+    Trial t = placer.trial(previous, a_previous, upper, number);
+    if (!t.ridge.holds(target)) held = false;
+    return t;
+  }
   std::optional<Trial> ok, fail;
   Trial t = placer.trial(previous, a_previous, std::min(guess, upper), number);
   if (t.ridge.holds(target)) {
@@ -157,10 +176,10 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
   AcrossExtent extent = placer.extent();
   if (extent.hi - extent.lo > 4 * kEdgeInsetMm) extent.lo += kEdgeInsetMm, extent.hi -= kEdgeInsetMm;
   const double max_step = scallop.max_side_step_mm > 0 ? scallop.max_side_step_mm : 2 * (cutter.ro + cutter.ri);
-  constexpr double kSameLineMm = 1e-9;
+  placer.set_last_line(extent.hi);
 
   ScallopReport out;
-  std::vector<RefinedPasses> passes;
+  std::deque<RefinedPasses> passes;  // stable addresses: the search holds pointers to earlier passes
   // The first pass on the near edge; where its contacts all lie on the edge (nothing cut), a little inside.
   double a = extent.lo;
   passes.push_back(placer.plan_pass(a, 0));
@@ -181,10 +200,25 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
                        std::to_string(scallop.max_passes) + " passes over this part");
     const int number = static_cast<int>(passes.size());
     const double remaining = extent.hi - a;
+    // Earlier passes within two tool widths of the previous one: their tools may reach its strip.
+    std::vector<const PassSweep*> earlier;
+    for (std::size_t k = 0; k + 1 < passes.size(); ++k)
+      if (a - out.offsets_mm[k] < 2 * max_step) earlier.push_back(&passes[k].segments);
+    placer.set_earlier(std::move(earlier));
     std::optional<Trial> chosen;
     if (remaining <= max_step) {  // the far edge itself, if the ridge with it holds
       Trial edge = placer.trial(passes.back(), a, remaining, number);
       if (edge.usable() && edge.ridge.holds(scallop.target_mm)) chosen = std::move(edge);
+      else if (edge.usable()) {
+        // What the last pass leaves inside its own strip no step before it changes: if the ridge up to
+        // its strip holds, it is the last pass, and its strip is reported.
+        Trial inner = placer.trial(passes.back(), a, remaining, number, false);
+        if (inner.ridge.holds(scallop.target_mm)) {
+          out.last_strip_mm = edge.ridge.max_mm;
+          out.target_held = false;
+          chosen = std::move(inner);
+        }
+      }
     }
     if (!chosen)
       chosen = next_pass(placer, passes.back(), a, guess, std::min(max_step, remaining), number, scallop, out.target_held);

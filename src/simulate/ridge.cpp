@@ -144,7 +144,8 @@ double pass_envelope_z(const PassSweep& pass, const Cutter& cutter, const Vec2& 
 }
 
 RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& across, const PartSurface& part,
-                           const Cutter& cutter, const RidgeOptions& options) {
+                           const Cutter& cutter, const RidgeOptions& options,
+                           const std::vector<const PassSweep*>& earlier) {
   options.validate();
   const auto first_cut = [](const PassSweep& pass) -> const ToolPosition& {
     for (const auto& run : pass)
@@ -178,8 +179,8 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
                                                           : evenly_spaced(t_lo, t_hi, options.section_spacing_mm);
   const PartSurface& design = part.clearance_surface() ? *part.clearance_surface() : part;
   // Across each section the passes touch the part at their contacts, not on their footprint lines: the
-  // ridge between them lies from pass a's contact farthest towards b to pass b's contact nearest a (the
-  // stations nearest the section). What lies behind a pass's contacts belongs to the pair before it.
+  // pair judges from pass a's contact nearest the passes before it to pass b's contact nearest a (the
+  // stations nearest the section). a's own strip is judged here, with b; b's with the pass after it.
   const bool a_first = offset_a <= offset_b;
   const auto contact_across = [&](const PassSweep& pass, double t, bool farthest) {
     const ToolPosition* nearest = nullptr;
@@ -208,7 +209,7 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
                  [&](std::vector<Sample>& scratch, std::size_t begin, std::size_t end) {
                    for (std::size_t s = begin; s < end; ++s) {
                      SectionResult& out = results[s];
-                     const double from = contact_across(a, sections[s], true), to = contact_across(b, sections[s], false);
+                     const double from = contact_across(a, sections[s], false), to = contact_across(b, sections[s], options.b_is_last);
                      const double gap = to - from;
                      const int samples =
                          std::max(2, static_cast<int>(std::ceil(std::abs(gap) / options.across_spacing_mm)));
@@ -224,6 +225,7 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
                        if (!z) return p;
                        p.valid = true, p.surface = *z;
                        p.ea = envelope_z(a, cutter, xy, options.sub_steps, scratch);
+                       for (const PassSweep* e : earlier) p.ea = std::min(p.ea, envelope_z(*e, cutter, xy, options.sub_steps, scratch));
                        p.eb = envelope_z(b, cutter, xy, options.sub_steps, scratch);
                        return p;
                      };

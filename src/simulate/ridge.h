@@ -22,6 +22,8 @@ struct RidgeOptions {
   double end_margin_mm = 0;         ///< sections start this far inside the stretch both passes' contacts cover
   int sub_steps = 2;                ///< poses sampled per step between cuts before the lowest is refined
   int threads = 1;                  ///< sections in parallel (the result does not depend on it)
+  /// b is the last pass: its own strip, up to its contact farthest from a, is judged too.
+  bool b_is_last = false;
   /// @throw InputError naming the first bad option.
   void validate() const;
 };
@@ -40,13 +42,18 @@ struct RidgeReport {
 /// stretch both passes' footprints and contacts cover (beyond a pass's outermost contact its tool touches
 /// nothing and past its last footprint its solid rounds off: what is left there is the pass end's, which
 /// no side step changes); on each section, samples from pass a's
-/// contact farthest towards b to b's contact nearest a (of the stations nearest the section), and every
-/// crossing of the two envelopes (where the ridge's crest lies) bisected. Only these two passes are swept:
-/// the ridge between neighbours, not what a third pass might still cut. Thread-safe; deterministic.
+/// contact nearest the passes before it to b's contact nearest a (of the stations nearest the section:
+/// a's own strip between its two contacts is judged with b, which may still cut it), and every
+/// crossing of the two envelopes (where the ridge's crest lies) bisected. Only the passes given are swept:
+/// what a later pass might still cut is not counted (b's own strip is judged with the pass after it).
+/// Thread-safe; deterministic.
 /// @throw InputError for bad options or a pass without a cut.
+/// `earlier` passes (before `a`, any order) are swept too: their envelopes lower the one between a and b
+/// where they reach (a tool wider than the step reaches over several passes).
 [[nodiscard]] RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& across,
                                          const PartSurface& part, const Cutter& cutter,
-                                         const RidgeOptions& options = {});
+                                         const RidgeOptions& options = {},
+                                         const std::vector<const PassSweep*>& earlier = {});
 
 /// The lowest point of the solid swept along `pass` on the vertical line through `xy` (+inf when no pose
 /// of the pass is over it): sampled poses, then a golden-section search around every sampled local
