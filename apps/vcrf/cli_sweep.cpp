@@ -23,7 +23,8 @@ constexpr const char* kUsage = R"(Usage: vcrf sweep [--grid FILE.json] [--surfac
        vcrf sweep merge SHARD.csv ... --out FILE [--allow-missing]
 
 Plans and verifies every run of a grid of parameters and writes one CSV row per run: its parameters,
-the contact counts, plan and verify times, the worst gouge and the verdict. Each LIST is comma-separated
+the contact counts, plan and verify times, the worst gouge and the verdict, the passes and the cutting
+length, and with --simulate the simulated scallop. Each LIST is comma-separated
 ("--ri 6,4"); the grid is their Cartesian product, run ids 0..N-1 in the order of the axes above (the
 last varies fastest). A grid file holds the same keys as a JSON object of lists; options on the command
 line replace the file's. --shard I/N runs only the runs with id % N == I; vcrf sweep merge joins the
@@ -62,6 +63,7 @@ std::string shared_settings(const po::variables_map& vm, const SweepSettings& se
   text << "sample-spacing=" << settings.sample_spacing_mm << ";max-tilt=" << settings.max_tilt_deg
        << ";verify-tolerance=" << settings.verify.tolerance_mm << ";verify-spacing=" << settings.verify.sample_spacing_mm
        << ";scale=" << mesh.scale << ";mesh-index=" << mesh.mesh_index;
+  if (settings.simulate) text << ";simulate-grid=" << settings.simulation.grid_mm;
   return text.str();
 }
 
@@ -120,7 +122,10 @@ int run_sweep(const std::vector<std::string>& args) {
       ("verify-tolerance", decimal_value(&settings.verify.tolerance_mm),
        "the verifier's largest accepted gouge and contact error, mm")
       ("verify-spacing", decimal_value(&settings.verify.sample_spacing_mm),
-       "the verifier's dense sample spacing, mm");
+       "the verifier's dense sample spacing, mm")
+      ("simulate", po::bool_switch(&settings.simulate), "also simulate each run's machined surface: the "
+       "simulated_scallop_mm column (largest scallop at least Ro + Ri inside the part; docs/simulation.md)")
+      ("simulate-grid", decimal_value(&settings.simulation.grid_mm), "--simulate: XY spacing of the height map, mm");
   add_mesh_options(desc, mesh_opt);
   desc.add_options()("quiet,q", "print nothing but errors");
   po::variables_map vm;

@@ -2,7 +2,10 @@
 
 #include <chrono>
 
+#include <set>
+
 #include "plan_args.h"
+#include "vcrf/motion.h"
 #include "vcrf/planner.h"
 
 namespace vcrf::cli {
@@ -62,6 +65,17 @@ SweepOutcome run_sweep_case(const SweepRun& run, const Part& part, const PartSur
   out.checked = report.checked > 0;
   out.worst_gouge_mm = report.worst_gouge_mm;
   out.passed = report.passed;
+  std::set<int> passes;
+  for (const ToolPosition& p : path.positions)
+    if (p.kind == PositionKind::Cut) passes.insert(p.pass);
+  out.passes = static_cast<int>(passes.size());
+  out.cutting_length_mm = cutting_length_mm(path);
+  if (settings.simulate) {
+    const SimulationReport simulated = part.mesh ? simulate_machining(path, *part.mesh, run.cutter, settings.simulation)
+                                                 : simulate_machining(path, *part.patch, run.cutter, settings.simulation);
+    out.simulated = simulated.interior_scallop.found();
+    out.simulated_scallop_mm = simulated.interior_scallop.mm;
+  }
   return out;
 }
 

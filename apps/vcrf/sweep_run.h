@@ -6,6 +6,7 @@
 #include "vcrf/plan_execution.h"
 #include "vcrf/sweep_csv.h"
 #include "vcrf/sweep_grid.h"
+#include "vcrf/simulate.h"
 #include "vcrf/verifier.h"
 
 namespace vcrf::cli {
@@ -16,6 +17,8 @@ struct SweepSettings {
   double max_tilt_deg = 60;
   int threads = 0;  ///< 0: one per CPU this process may run on
   VerifyOptions verify;
+  bool simulate = false;  ///< also simulate each run's swept surface (the simulated_scallop_mm column)
+  SimulateOptions simulation;
 };
 
 /// Plans and verifies `run` on `part` (whose planner surface is `surface`). The footprint is the

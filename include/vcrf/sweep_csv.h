@@ -21,6 +21,10 @@ struct SweepOutcome {
   double worst_gouge_mm = 0;  ///< deepest penetration over the checked positions (negative: clearance)
   bool passed = true;         ///< the verifier's verdict
   int threads = 1;
+  int passes = 0;                 ///< passes with a cut row
+  double cutting_length_mm = 0;   ///< the tip's path over consecutive cut rows of each pass
+  bool simulated = false;         ///< vcrf sweep --simulate: the swept surface was simulated
+  double simulated_scallop_mm = 0;  ///< its largest scallop at least Ro + Ri inside the part (docs/simulation.md)
 };
 
 /// The header line, without the newline. Begins with run_id, grid_runs and grid_id.

@@ -24,7 +24,8 @@ std::string timing(double seconds) {
 std::string sweep_csv_header() {
   return "run_id,grid_runs,grid_id,surface,cutter,ro,ri,side_step,forward_step,drop_tolerance_mm,tilt_tolerance_deg,"
          "positions,lifts,two_contacts,limited_at_p,single_contact,flat_contact,no_surface,"
-         "index_s,plan_s,plan_ms_per_position,verify_s,worst_gouge_mm,verdict,threads";
+         "index_s,plan_s,plan_ms_per_position,verify_s,worst_gouge_mm,verdict,threads,"
+         "passes,cutting_length_mm,simulated_scallop_mm";
 }
 
 const std::vector<std::string>& sweep_csv_timing_columns() {
@@ -44,6 +45,8 @@ std::string sweep_csv_row(const SweepRun& run, const SweepIdentity& sweep, const
   row += "," + timing(o.index_seconds) + "," + timing(o.plan_seconds) + "," + timing(ms_per_position) + "," + timing(o.verify_seconds);
   row += "," + (o.checked ? timing(o.worst_gouge_mm) : std::string());
   row += std::string(",") + (o.passed ? "PASS" : "FAIL") + "," + std::to_string(o.threads);
+  row += "," + std::to_string(o.passes) + "," + timing(o.cutting_length_mm) + "," +
+         (o.simulated ? timing(o.simulated_scallop_mm) : std::string());
   return row;
 }
 

@@ -21,7 +21,7 @@ small=(--x-start 60 --x-end 78 --y-start 60 --y-end 70 --threads 1)
   --forward-step 4,5 --drop-tolerance 1e-4 --tilt-tolerance 1e-3 "${small[@]}" --out "$work/all.csv" > "$work/sweep.txt" \
   || { cat "$work/sweep.txt"; fail "the 24-run sweep failed"; }
 cat "$work/sweep.txt"
-header="run_id,grid_runs,grid_id,surface,cutter,ro,ri,side_step,forward_step,drop_tolerance_mm,tilt_tolerance_deg,positions,lifts,two_contacts,limited_at_p,single_contact,flat_contact,no_surface,index_s,plan_s,plan_ms_per_position,verify_s,worst_gouge_mm,verdict,threads"
+header="run_id,grid_runs,grid_id,surface,cutter,ro,ri,side_step,forward_step,drop_tolerance_mm,tilt_tolerance_deg,positions,lifts,two_contacts,limited_at_p,single_contact,flat_contact,no_surface,index_s,plan_s,plan_ms_per_position,verify_s,worst_gouge_mm,verdict,threads,passes,cutting_length_mm,simulated_scallop_mm"
 [ "$(head -1 "$work/all.csv")" = "$header" ] || fail "sweep CSV header: $(head -1 "$work/all.csv")"
 [ "$(tail -n +2 "$work/all.csv" | wc -l)" -eq 24 ] || fail "expected 24 rows"
 [ "$(tail -n +2 "$work/all.csv" | cut -d, -f1 | tr '\n' ' ')" = "$(seq 0 23 | tr '\n' ' ')" ] || fail "run ids not 0..23 in order"
