@@ -39,6 +39,7 @@ class PassPlacer {
     ridge_.section_spacing_mm = scallop.section_spacing_mm;
     ridge_.across_spacing_mm = scallop.across_spacing_mm;
     ridge_.threads = resolve_thread_count(run.threads);
+    ridge_.end_margin_mm = scallop.end_margin_mm < 0 ? cutter.ro + cutter.ri : scallop.end_margin_mm;
   }
 
   [[nodiscard]] AcrossExtent extent() const { return across_extent(region_, frame_); }
@@ -152,6 +153,7 @@ void ScallopOptions::validate() const {
     throw InputError("the largest side step must be a non-negative number of mm (0: the tool's width)");
   if (!positive(section_spacing_mm)) throw InputError("the ridge's section spacing must be a positive number of mm");
   if (!positive(across_spacing_mm)) throw InputError("the ridge's spacing across must be a positive number of mm");
+  if (!std::isfinite(end_margin_mm)) throw InputError("the ridge's end margin must be a finite number of mm");
   if (max_passes < 1) throw InputError("the largest number of passes must be at least 1");
 }
 

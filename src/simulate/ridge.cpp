@@ -172,7 +172,10 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
   };
   const auto [lo_a, hi_a] = along_extent(a);
   const auto [lo_b, hi_b] = along_extent(b);
-  const double t_lo = std::max(lo_a, lo_b) + options.end_margin_mm, t_hi = std::min(hi_a, hi_b) - options.end_margin_mm;
+  // The pass ends are left out by the margin, or the middle half of a stretch shorter than four margins.
+  const double common_lo = std::max(lo_a, lo_b), common_hi = std::min(hi_a, hi_b);
+  const double margin = std::min(options.end_margin_mm, std::max(0.0, common_hi - common_lo) / 4);
+  const double t_lo = common_lo + margin, t_hi = common_hi - margin;
   RidgeReport report;
   if (!(t_lo <= t_hi)) return report;
   const std::vector<double> sections = t_hi - t_lo < 1e-9 ? std::vector<double>{t_lo}

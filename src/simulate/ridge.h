@@ -19,7 +19,9 @@ using PassSweep = std::vector<std::vector<ToolPosition>>;
 struct RidgeOptions {
   double section_spacing_mm = 4;    ///< cross sections along the passes (both ends of the common stretch included)
   double across_spacing_mm = 0.5;   ///< samples across, between the passes, before the crossings are bisected
-  double end_margin_mm = 0;         ///< sections start this far inside the stretch both passes' contacts cover
+  /// Sections stay this far inside the stretch both passes cover (at most a quarter of its length): near
+  /// a pass end the lowest cut of a cross section comes from poses beyond the end, which do not exist.
+  double end_margin_mm = 0;
   int sub_steps = 2;                ///< poses sampled per step between cuts before the lowest is refined
   int threads = 1;                  ///< sections in parallel (the result does not depend on it)
   /// b is the last pass: its own strip, up to its contact farthest from a, is judged too.
