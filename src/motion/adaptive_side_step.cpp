@@ -177,16 +177,19 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
   constexpr double kEdgeInsetMm = 1e-6;
   AcrossExtent extent = placer.extent();
   if (extent.hi - extent.lo > 4 * kEdgeInsetMm) extent.lo += kEdgeInsetMm, extent.hi -= kEdgeInsetMm;
+
   const double max_step = scallop.max_side_step_mm > 0 ? scallop.max_side_step_mm : 2 * (cutter.ro + cutter.ri);
   placer.set_last_line(extent.hi);
-
   ScallopReport out;
   std::deque<RefinedPasses> passes;  // stable addresses: the search holds pointers to earlier passes
   // The first pass on the near edge; where its contacts all lie on the edge (nothing cut), a little inside.
   double a = extent.lo;
   passes.push_back(placer.plan_pass(a, 0));
-  for (int k = 0; passes.back().segments.empty() && k < 20 && a < extent.hi; ++k) {
-    a = std::min(extent.hi, a + scallop.step_tolerance_mm);
+  // (On the concave surface the tool leans on the edge x = 0 up to about 3 mm in.) Steps of kFirstInsetMm
+  // up to half the largest step.
+  constexpr double kFirstInsetMm = 0.5;
+  for (double inset = kFirstInsetMm; passes.back().segments.empty() && inset <= max_step / 2; inset += kFirstInsetMm) {
+    a = std::min(extent.hi, extent.lo + inset);
     passes.back() = placer.plan_pass(a, 0);
   }
   if (passes.back().segments.empty())
