@@ -235,8 +235,13 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
                      const auto record = [&](const Point& p, double u) {
                        if (!p.valid) return;
                        const double env = std::min(p.ea, p.eb);
-                       if (!std::isfinite(env)) ++out.uncut;
-                       const double h = std::isfinite(env) ? env - p.surface : kInf;
+                       // Under neither tool: a gap in a pass (stations off the part or on its edge),
+                       // which no side step closes: counted, not a ridge.
+                       if (!std::isfinite(env)) {
+                         ++out.uncut;
+                         return;
+                       }
+                       const double h = env - p.surface;
                        if (h > out.ridge) out.ridge = h, out.where = at(u);
                      };
                      Point previous;

@@ -31,11 +31,13 @@ struct RidgeOptions {
 };
 
 struct RidgeReport {
-  double max_mm = 0;   ///< the largest ridge over the sections (+inf if a point between them is not cut)
+  double max_mm = 0;   ///< the largest ridge over the sections
   double mean_mm = 0;  ///< the mean of each section's largest ridge (over the sections with a ridge)
   Vec2 where{0, 0};    ///< XY of the largest
   int sections = 0;    ///< sections with design surface between the passes
-  int uncut_points = 0;  ///< points between the passes, on the surface, under neither pass's tool
+  /// Points between the passes, on the surface, under neither pass's tool (a gap in a pass, where its
+  /// stations were off the part or on its edge): counted, not part of the ridge.
+  int uncut_points = 0;
   [[nodiscard]] bool holds(double target_mm) const { return max_mm <= target_mm; }
 };
 
