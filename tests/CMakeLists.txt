@@ -39,6 +39,8 @@ add_executable(vcrf_tests
   simulate/tool_lower_sheet_test.cpp
   simulate/simulate_test.cpp
   simulate/part_simulate_test.cpp
+  simulate/ridge_test.cpp
+  motion/adaptive_side_step_test.cpp
   io/viewer_export_test.cpp
   sweep/sweep_grid_test.cpp
   sweep/sweep_shard_test.cpp
@@ -82,6 +84,8 @@ add_test(NAME cli_sweep
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep.sh)
 add_test(NAME cli_file_errors
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_errors.sh)
+add_test(NAME cli_scallop
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scallop.sh)
 add_test(NAME cli_compare
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh)
 # Every vcrf command shown in README.md, docs/*.md and meshes/README.md runs (tests/cli/docs_commands.py
