@@ -7,17 +7,6 @@
 
 namespace vcrf {
 
-bool inside_polygon(const std::vector<Vec2>& polygon, const Vec2& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Vec2& a = polygon[i];
-    const Vec2& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
-      inside = !inside;
-  }
-  return inside;
-}
-
 PartRegion::PartRegion(const PartSurface& part, std::vector<Vec2> boundary)
     : part_(part), boundary_(std::move(boundary)), bounds_(part.bounds()) {
   if (boundary_.empty()) return;

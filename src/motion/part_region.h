@@ -6,11 +6,10 @@
 
 #include "vcrf/geometry.h"
 #include "vcrf/part_surface.h"
+#include "vcrf/polygon.h"
 
 namespace vcrf {
 
-/// Even-odd rule: inside when a ray from `p` crosses the polygon's edges an odd number of times.
-[[nodiscard]] bool inside_polygon(const std::vector<Vec2>& polygon, const Vec2& p);
 
 class PartRegion {
  public:

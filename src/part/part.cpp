@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "vcrf/error.h"
+#include "vcrf/polygon.h"
 
 namespace vcrf {
 namespace {
@@ -38,13 +39,7 @@ bool PartFace::contains(const Vec2& uv) const {
   if (!(uv.x() >= lo.x() && uv.x() <= hi.x() && uv.y() >= lo.y() && uv.y() <= hi.y())) return false;
   if (trim.empty()) return true;
   bool inside = false;  // even-odd over all loops: holes need no orientation
-  for (const ParamLoop& loop : trim)
-    for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
-      const Vec2& a = loop[i];
-      const Vec2& b = loop[j];
-      if ((a.y() > uv.y()) != (b.y() > uv.y()) && uv.x() < a.x() + (uv.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
-        inside = !inside;
-    }
+  for (const ParamLoop& loop : trim) inside ^= inside_polygon(loop, uv);
   return inside;
 }
 
