@@ -17,6 +17,9 @@ add_library(vcrf_core
   sampling/shadow_index.cpp
   sampling/sample_neighbours.cpp
   tool/cutter.cpp
+  tool/tool_body.cpp
+  planner/body_clearance.cpp
+  verify/body_check.cpp
   rays/circular_ray.cpp
   planner/local_search.cpp
   planner/surface_search.cpp

@@ -91,6 +91,33 @@ void add_cutter_options(po::options_description& desc, CutterArgs& args) {
       ("ri", po::value(&args.ri)->default_value(args.ri, "6.0"), "minor radius Ri, mm (the insert)");
 }
 
+ToolBody BodyArgs::body(const Cutter& cutter) const {
+  ToolBody out;
+  if (body_face != "ri") {
+    char* end = nullptr;
+    const double v = std::strtod(body_face.c_str(), &end);
+    if (body_face.empty() || *end != '\0')
+      throw InputError("--body-face must be a height in mm above the tip, or ri, not '" + body_face + "'");
+    out.body_face_mm = v;
+  }
+  out.body_length_mm = parse_length_or_inf(body_length, "body-length");
+  if (!shank.empty()) out.shank = parse_cylinder_section(shank, "shank");
+  if (!holder.empty()) out.holder = parse_cylinder_section(holder, "holder");
+  out.validate(cutter);
+  return out;
+}
+
+void add_body_options(po::options_description& desc, BodyArgs& args) {
+  desc.add_options()
+      ("body-face", po::value(&args.body_face)->default_value(args.body_face),
+       "height of the cutter body's face inside the ring of inserts, mm above the tip, 0 to Ri (ri: at the "
+       "insert centres); the part must not reach into the ring above it")
+      ("body-length", po::value(&args.body_length)->default_value(args.body_length),
+       "length of the body (radius Ro) above the insert centres, mm, or inf (without end)")
+      ("shank", po::value(&args.shank), "DIAMETER,LENGTH of the shank standing on the body's top, mm")
+      ("holder", po::value(&args.holder), "DIAMETER,LENGTH of the holder standing on the shank's (or body's) top, mm");
+}
+
 void add_part_options(po::options_description& desc, PartArgs& args) {
   desc.add_options()
       ("scale", decimal_value(&args.load.mesh.scale),

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vcrf/cutter.h"
+#include "vcrf/tool_body.h"
 #include "vcrf/part.h"
 #include "vcrf/part_io.h"
 #include "vcrf/part_surface.h"
@@ -28,6 +29,18 @@ struct CutterArgs {
   double ri = 6.0;
   [[nodiscard]] Cutter cutter() const;  // @throw InputError
 };
+
+/// The tool's body, shank and holder as the command line gives them (docs/cutters.md, "The tool body").
+struct BodyArgs {
+  std::string body_face = "ri";     ///< mm above the tip, or "ri"
+  std::string body_length = "inf";  ///< mm above the insert centres, or "inf"
+  std::string shank, holder;        ///< "D,L" or empty
+  /// @throw InputError naming the option for a malformed or invalid value.
+  [[nodiscard]] ToolBody body(const Cutter& cutter) const;
+};
+
+/// Adds --body-face, --body-length, --shank and --holder.
+void add_body_options(po::options_description& desc, BodyArgs& args);
 
 /// How parts are read, as the command line gives it: mesh import options and --faces.
 struct PartArgs {

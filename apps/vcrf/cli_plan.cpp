@@ -45,8 +45,8 @@ void print_motion(const MotionReport& m) {
   std::printf("  passes         %d crossing the part, %d stations planned\n", m.passes, m.stations);
   std::printf("  segments       %d cutting segments, %d links (retract, rapid, approach); tool %.3f mm and up while linking\n",
               m.segments, m.links, m.clearance_z_mm);
-  std::printf("  not cut        %d off the part, %d with a contact on its edge, %d alone between them\n", m.off_part,
-              m.edge_contacts, m.short_segments);
+  std::printf("  not cut        %d off the part, %d with a contact on its edge, %d alone between them, %d for the tool's body\n",
+              m.off_part, m.edge_contacts, m.short_segments, m.body_collisions);
   std::printf("  refined        %d positions added for the axis step, %d for the chordal tolerance; %d splits\n",
               m.added_for_axis, m.added_for_chord, m.splits);
   std::printf("  axis step      largest %.3f deg (%.3f deg before refinement)\n", m.largest_axis_step_deg,
@@ -86,6 +86,8 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
               counts[ContactStatus::SingleContact]);
   std::printf("  flat contact   %d   (bull-nose resting on its flat bottom)\n", counts[ContactStatus::FlatContact]);
   if (!motion) std::printf("  off the part   %d\n", counts[ContactStatus::NoSurface]);
+  if (!motion) std::printf("  body collision %d   (not cut: the tool's body, shank or holder meets the part)\n",
+                           counts[ContactStatus::BodyCollision]);
   if (drop.lo <= drop.hi) {
     std::printf("  drop_z         %.6f .. %.6f mm\n", drop.lo, drop.hi);
     std::printf("  tilt           %.4f .. %.4f deg\n", tilt.lo, tilt.hi);
@@ -118,11 +120,31 @@ ToolpathProvenance plan_provenance(const Cutter& cutter, const std::string& surf
   return p;
 }
 
+/// Stations refused because the tool's body, shank or holder would meet the part: how many, and where
+/// the first is.
+void warn_of_body_collisions(const Toolpath& path, const MotionReport* motion) {
+  int count = 0;
+  std::optional<Vec3> first;
+  if (motion) {
+    count = motion->body_collisions;
+    first = motion->first_body_collision;
+  } else {
+    for (const ToolPosition& p : path.positions)
+      if (p.status == ContactStatus::BodyCollision && count++ == 0) first = p.tip;
+  }
+  if (count == 0 || !first) return;
+  std::fprintf(stderr,
+               "vcrf: warning: %d position%s not cut: the tool's body, shank or holder would meet the part "
+               "(status body-collision), the first with its tip at (%.6g, %.6g, %.6g)\n",
+               count, count == 1 ? "" : "s", first->x(), first->y(), first->z());
+}
+
 }  // namespace
 
 int run_plan(const std::vector<std::string>& args) {
   std::string surface_spec = "convex", out = "toolpath.csv", format;
   CutterArgs cutter_args;
+  BodyArgs body_args;
   PartArgs part_args;
   PlanArgs plan_args;
   PostArgs post_args;
@@ -133,6 +155,7 @@ int run_plan(const std::vector<std::string>& args) {
        "(docs/file-formats.md) or a mesh file (STL, OBJ, PLY, OFF, 3MF, ...: any format assimp reads)");
   add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
+  add_body_options(desc, body_args);
   desc.add_options()
       ("out,o", po::value(&out)->default_value(out), "toolpath file to write (replaced atomically)")
       ("format", po::value(&format), "csv, json, apt or gcode (default: from the --out extension, else csv)");
@@ -144,6 +167,7 @@ int run_plan(const std::vector<std::string>& args) {
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
 
   const Cutter cutter = cutter_args.cutter();
+  plan_args.options.body = body_args.body(cutter);
   if (format.empty()) format = format_from_extension(out);
   const bool post = is_post_format(format);
   if (!post && format != "csv" && format != "json")
@@ -167,6 +191,7 @@ int run_plan(const std::vector<std::string>& args) {
   Toolpath path = positions_only ? planner.plan(footprint, run)
                                  : plan_motion(planner, *surface, cutter, motion_options, run, &motion);
   progress.finish();
+  if (!vm.count("quiet")) warn_of_body_collisions(path, positions_only ? nullptr : &motion);
   path.provenance = plan_provenance(cutter, surface_spec, vm, positions_only);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   PostOutcome post_outcome;

@@ -13,6 +13,7 @@ namespace vcrf::cli {
 namespace {
 
 constexpr const char* kUsage = R"(Usage: vcrf verify --toolpath FILE [--surface NAME|FILE] [--cutter torus|bullnose] [--ro MM] [--ri MM]
+                   [--body-face MM] [--body-length MM] [--shank D,L] [--holder D,L]
                    [--tolerance MM] [--sample-spacing MM] [--positions-only]
                    [--simulate [--grid MM] [--sub-steps N] [--map FILE.csv]]
 
@@ -22,8 +23,9 @@ Every cut position is checked, and p1 and p2 must lie on the surface and on the 
 checked too: every move between consecutive rows of one pass and every move to or from a link row
 (retract, rapid, approach), as planned: tip linear, axis interpolated linearly and renormalised,
 measured at sub-steps that move no point of the cutter more than half the sample spacing, refined
-around the deepest (docs/verifier.md). Exits 1 if a position or a move gouges deeper than the
-tolerance, a contact is off by more than it, or the toolpath has no cut row (nothing to check).
+around the deepest (docs/verifier.md). Every row and move is also checked against the cutter's body,
+shank and holder (coaxial cylinders, docs/cutters.md): any part point inside one is a collision. Exits 1 if a position or a move gouges deeper than the
+tolerance, a contact is off by more than it, the body meets the part, or the toolpath has no cut row (nothing to check).
 --positions-only: positions only, as before (the motion is not checked, nor the simulation judged).
 
 --simulate also sweeps the tool along each pass (tip and axis interpolated linearly between
@@ -50,6 +52,7 @@ MapExtreme covered_gouge(const HeightMap& map) {
 int run_verify(const std::vector<std::string>& args) {
   std::string toolpath_file, surface_spec = "convex", map_file;
   CutterArgs cutter_args;
+  BodyArgs body_args;
   PartArgs part_args;
   VerifyOptions opt;
   std::string contact_tolerance_text = shortest_decimal(opt.contact_tolerance_mm);
@@ -61,6 +64,7 @@ int run_verify(const std::vector<std::string>& args) {
        "built-in surface name, Bézier JSON file, or mesh file (checked on its triangles)");
   add_part_options(desc, part_args);
   add_cutter_options(desc, cutter_args);
+  add_body_options(desc, body_args);
   desc.add_options()
       ("tolerance", decimal_value(&opt.tolerance_mm), "largest gouge and contact error accepted, mm")
       ("contact-tolerance", po::value(&contact_tolerance_text)->default_value(contact_tolerance_text),
@@ -79,6 +83,7 @@ int run_verify(const std::vector<std::string>& args) {
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const bool quiet = vm.count("quiet") > 0;
   const Cutter cutter = cutter_args.cutter();
+  opt.body = body_args.body(cutter);
   const Part part = load_part(surface_spec, part_args, quiet);
   std::string contact_note;
   opt.contact_tolerance_mm = contact_tolerance(contact_tolerance_text, part, opt.tolerance_mm, contact_note);

@@ -3,6 +3,7 @@
 // part -> (smoothed, refined positions) -> links; posts then turn the rows into machine blocks.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "vcrf/part_surface.h"
 #include "vcrf/plan_execution.h"
 #include "vcrf/planner.h"
+#include "vcrf/tool_body.h"
 #include "vcrf/toolpath.h"
 
 namespace vcrf {
@@ -63,7 +65,11 @@ struct MotionReport {
   double largest_axis_step_before_deg = 0;  ///< between planned stations, before refinement
   double largest_axis_step_deg = 0;         ///< between consecutive cuts of the toolpath written
   double largest_chord_gouge_mm = 0;        ///< deepest checked motion pose inside the part (planner's check)
-  double clearance_z_mm = 0;    ///< the lowest tool point while linking
+  double clearance_z_mm = 0;    ///< the lowest point of the tool, body and holder included, while linking
+  /// Stations (and positions added or re-tilted by the refinement) not cut because the tool's body,
+  /// shank or holder would meet the part there (ContactStatus::BodyCollision).
+  int body_collisions = 0;
+  std::optional<Vec3> first_body_collision;  ///< the tip of the first of them
 };
 
 /// Lays the passes over the part (its outline, within options.boundary), plans every station with
@@ -79,5 +85,10 @@ struct MotionReport {
 /// The lowest point of the tool solid at a pose (both cutter kinds): the insert-centre circle's lowest
 /// point, Ro sin(tilt) below its centre, less Ri.
 [[nodiscard]] double lowest_tool_z(const Cutter& cutter, const Vec3& tip, const Vec3& axis);
+
+/// The lowest point of the tool solid and of its body, shank and holder at a pose: for each cylinder
+/// (radius r from height z0) the lowest point of its bottom rim, tip_z + z0 cos(tilt) - r sin(tilt).
+[[nodiscard]] double lowest_assembly_z(const Cutter& cutter, const std::vector<ToolCylinder>& body,
+                                       const Vec3& tip, const Vec3& axis);
 
 }  // namespace vcrf

@@ -11,6 +11,7 @@
 #include "vcrf/footprint.h"
 #include "vcrf/part_surface.h"
 #include "vcrf/plan_execution.h"
+#include "vcrf/tool_body.h"
 #include "vcrf/toolpath.h"
 
 namespace vcrf {
@@ -43,6 +44,9 @@ struct PlanOptions {
   /// FullGrid only: spacing of its grid on the surface, mm; 0 picks the spacing whose drop error stays
   /// within drop_tolerance_mm (docs/method.md, "The full-grid baseline").
   double full_grid_spacing_mm = 0;
+  /// The tool's body, shank and holder: a cut pose that would put a sample of the part deeper than
+  /// drop_tolerance_mm inside one of them gets status BodyCollision (docs/cutters.md, "The tool body").
+  ToolBody body;
 };
 
 /// One cut position and how it was reached.
@@ -60,11 +64,14 @@ struct PositionReport {
 /// Builds the shadow index once, then answers many positions from it.
 class Planner {
  public:
-  /// @throw InputError if the cutter or options are invalid.
+  /// @throw InputError if the cutter or options (the tool body included) are invalid.
   Planner(const PartSurface& surface, const Cutter& cutter, const PlanOptions& options = {});
   ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
+
+  /// The tool's body, shank and holder it checks every cut pose against, bottom up.
+  [[nodiscard]] const std::vector<ToolCylinder>& tool_body() const;
 
   /// Plans one position at footprint point `xy`.
   [[nodiscard]] PositionReport plan_position(const Vec2& xy, PositionKind kind = PositionKind::Cut) const;

@@ -62,6 +62,9 @@ enum class ContactStatus {
   Blended,
   /// A link row (retract, rapid, approach): not on the part.
   Link,
+  /// Not cut: at the pose the tool's body, shank or holder (vcrf/tool_body.h) would meet the part. The
+  /// row keeps the pose found for the cutting edge, to show where.
+  BodyCollision,
 };
 
 [[nodiscard]] std::string_view to_string(ContactStatus status);

@@ -12,6 +12,7 @@
 #include "vcrf/cutter.h"
 #include "vcrf/geometry.h"
 #include "vcrf/part.h"
+#include "vcrf/tool_body.h"
 #include "vcrf/toolpath.h"
 #include "vcrf/triangle_mesh.h"
 
@@ -31,6 +32,21 @@ struct VerifyOptions {
   /// Also check the planned motion between consecutive rows (docs/verifier.md, "Motion"): tip linear,
   /// axis interpolated linearly and renormalised. false: positions only, as before.
   bool check_motion = true;
+  /// The tool's body, shank and holder: every row and move is checked against them too, with the
+  /// verifier's own samples (docs/cutters.md, "The tool body"); a part point deeper than tolerance_mm
+  /// inside one fails the verdict.
+  ToolBody body;
+};
+
+/// A row or a move where the tool's body, shank or holder meets the part.
+struct BodyCollisionCheck {
+  int from = 0;             ///< index into Toolpath::positions: the row, or the move's first row
+  int to = -1;              ///< the move's second row; -1: the row `from` itself
+  double s = 0;             ///< where along the move
+  int pass = 0, index = 0;  ///< of row `from`
+  std::string cylinder;     ///< ToolCylinder::name: "body face", "body", "shank" or "holder"
+  Vec3 point{0, 0, 0};      ///< the part point deepest inside it
+  double depth_mm = 0;      ///< how deep (distance to the cylinder's nearest wall or end)
 };
 
 /// The verdict on one cut position.
@@ -83,7 +99,8 @@ struct VerifyReport {
   int faces = 0;               ///< faces of the part (0: a mesh)
   long long samples = 0;       ///< samples over all faces (trimmed faces: inside the trim and along it)
   std::vector<std::string> face_labels;  ///< PartFace::label of each face, for naming where a gouge is
-  /// No gouge and no contact off (positions and, if checked, motion), and some cut position checked.
+  /// No gouge, no contact off and no body collision (positions and, if checked, motion), and some cut
+  /// position checked.
   bool passed = true;
   /// The toolpath has no cut row at all (empty, or only lifts and links): nothing to check, not passed.
   bool nothing_to_check = false;
@@ -98,6 +115,10 @@ struct VerifyReport {
   double worst_motion_gouge_mm = -std::numeric_limits<double>::infinity();
   int worst_move = -1;                       ///< index into `moves`, -1 if no move had surface in reach
   std::vector<MoveCheck> moves;              ///< one per move checked, in toolpath order
+
+  // The tool's body (VerifyOptions::body): rows and moves where it meets the part, in toolpath order,
+  // each at its deepest point.
+  std::vector<BodyCollisionCheck> body_collisions;
 };
 
 /// Checks every cut position of `path` against the part: the deepest surface point inside the cutter

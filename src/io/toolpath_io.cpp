@@ -60,7 +60,7 @@ int parse_int(const std::string& s, const std::string& where) {
 ContactStatus status_from_string(const std::string& s, const std::string& where) {
   for (ContactStatus st : {ContactStatus::TwoContacts, ContactStatus::LimitedAtP, ContactStatus::SingleContact,
                            ContactStatus::FlatContact, ContactStatus::NoSurface, ContactStatus::Lift,
-                           ContactStatus::Blended, ContactStatus::Link})
+                           ContactStatus::Blended, ContactStatus::Link, ContactStatus::BodyCollision})
     if (to_string(st) == s) return st;
   throw InputError(where + ": unknown status '" + s + "'");
 }
@@ -237,6 +237,7 @@ std::string_view to_string(ContactStatus status) {
     case ContactStatus::Lift: return "lift";
     case ContactStatus::Blended: return "blended";
     case ContactStatus::Link: return "link";
+    case ContactStatus::BodyCollision: return "body-collision";
   }
   return "?";
 }

@@ -4,6 +4,7 @@ namespace vcrf {
 
 StationVerdict judge_station(const ToolPosition& position, const PartRegion& region) {
   if (position.status == ContactStatus::NoSurface || !position.p1) return StationVerdict::OffPart;
+  if (position.status == ContactStatus::BodyCollision) return StationVerdict::BodyCollision;
   for (const auto& contact : {position.p1, position.p2})
     if (contact && region.near_part_edge(contact->head<2>(), kEdgeProbeMm)) return StationVerdict::EdgeContact;
   return StationVerdict::OnPart;
@@ -26,6 +27,10 @@ std::vector<std::vector<ToolPosition>> cutting_segments(const RasterLayout& layo
       case StationVerdict::OnPart: run.push_back(positions[k]); break;
       case StationVerdict::OffPart: ++counts.off_part, close_run(); break;
       case StationVerdict::EdgeContact: ++counts.edge_contacts, close_run(); break;
+      case StationVerdict::BodyCollision:
+        if (counts.body_collisions++ == 0) counts.first_body_collision = positions[k].tip;
+        close_run();
+        break;
     }
   }
   close_run();

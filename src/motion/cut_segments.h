@@ -1,6 +1,7 @@
 // Which planned positions are cut, and the cutting segments they form (docs/motion.md, "On the part").
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "motion/part_region.h"
@@ -14,18 +15,20 @@ enum class StationVerdict {
   OnPart,       ///< cut
   OffPart,      ///< the tool touches nothing
   EdgeContact,  ///< a contact lies on the region's edge: the tool would roll over it
+  BodyCollision,  ///< the tool's body, shank or holder would meet the part (ContactStatus::BodyCollision)
 };
 
 /// A contact this close to the region's edge (mm) counts as on it: the planner puts contacts on a
 /// patch's boundary exactly, and a tool touching there leans on the edge, not on the surface.
 inline constexpr double kEdgeProbeMm = 1e-4;
 
-/// The rule "on the part": the position touches the part, and its contacts P (and Q) are not on the
-/// part's edge.
+/// The rule "on the part": the position touches the part, its contacts P (and Q) are not on the
+/// part's edge, and the tool's body is clear of the part.
 [[nodiscard]] StationVerdict judge_station(const ToolPosition& position, const PartRegion& region);
 
 struct SegmentCounts {
-  int off_part = 0, edge_contacts = 0, short_segments = 0;
+  int off_part = 0, edge_contacts = 0, short_segments = 0, body_collisions = 0;
+  std::optional<Vec3> first_body_collision;  ///< tip of the first station refused for its body
 };
 
 /// Runs of consecutive stations of one pass and one stretch that are on the part, each of at least two

@@ -16,9 +16,14 @@ namespace vcrf {
 /// (approach); the cut feed then takes it down onto the first cut. A vertical move away from a pose
 /// that does not enter the part never enters it (the part is an upper envelope, a height field), and
 /// no tool point of the rapid comes below the clearance (its axes stay between the two ends', whose
-/// tilt bounds the tool's reach below the tip). `clearance_z` receives the lowest tool z while linking.
+/// tilt bounds the tool's reach below the tip). "The whole tool" includes its body, shank and holder
+/// (`body`): a cylinder's lowest point, tip z + h cos(t) - r sin(t) (h its bottom height, r
+/// its radius, t the tilt), only falls as the tilt grows (t + atan(r / h) < 180 deg), and the rapid's
+/// axes tilt no further than the larger of its ends'. `clearance_z` receives the lowest tool z while
+/// linking.
 [[nodiscard]] std::vector<ToolPosition> link_segments(const std::vector<std::vector<ToolPosition>>& segments,
-                                                      const Cutter& cutter, double part_top_z,
+                                                      const Cutter& cutter, const std::vector<ToolCylinder>& body,
+                                                      double part_top_z,
                                                       const MotionOptions& options, double& clearance_z);
 
 }  // namespace vcrf

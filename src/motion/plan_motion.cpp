@@ -62,11 +62,27 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
                  });
   std::vector<std::vector<ToolPosition>> segments;
   SegmentRefinementReport refinement;
+  const auto keep = [&](std::vector<ToolPosition>&& s) {
+    if (s.size() >= 2) segments.push_back(std::move(s));
+    else if (!s.empty()) ++counts.short_segments;
+  };
   for (RefinedSegment& r : refined) {
     refinement += r.report;
-    for (auto& s : r.segments)
-      if (s.size() >= 2) segments.push_back(std::move(s));
-      else if (!s.empty()) ++counts.short_segments;
+    // A position the refinement re-tilted may have brought the body onto the part: the segment ends
+    // there and the next one starts after it.
+    for (auto& s : r.segments) {
+      std::vector<ToolPosition> clear_run;
+      for (ToolPosition& p : s) {
+        if (p.status != ContactStatus::BodyCollision) {
+          clear_run.push_back(std::move(p));
+          continue;
+        }
+        if (counts.body_collisions++ == 0) counts.first_body_collision = p.tip;
+        keep(std::move(clear_run));
+        clear_run.clear();
+      }
+      keep(std::move(clear_run));
+    }
   }
   if (segments.empty())
     throw InputError("no cutting segment remains: every station is off the part, on its edge, or alone");
@@ -82,7 +98,8 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
   out.largest_axis_step_deg = refinement.largest_axis_step_after_deg;
   out.largest_chord_gouge_mm = refinement.largest_chord_gouge_after_mm;
   Toolpath path;
-  path.positions = link_segments(segments, cutter, part.bounds().max.z(), options, out.clearance_z_mm);
+  path.positions = link_segments(segments, cutter, planner.tool_body(), part.bounds().max.z(), options,
+                                 out.clearance_z_mm);
   out.passes = layout.passes;
   out.stations = static_cast<int>(layout.stations.size());
   out.segments = static_cast<int>(segments.size());
@@ -91,6 +108,8 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
   out.off_part = counts.off_part;
   out.edge_contacts = counts.edge_contacts;
   out.short_segments = counts.short_segments;
+  out.body_collisions = counts.body_collisions;
+  out.first_body_collision = counts.first_body_collision;
   if (report) *report = out;
   return path;
 }

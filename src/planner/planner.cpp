@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "planner/axial_clearance.h"
+#include "planner/body_clearance.h"
 #include "planner/full_grid.h"
 #include "planner/local_tilt_limit.h"
 #include "planner/parallel_chunks.h"
@@ -66,6 +67,7 @@ struct Planner::Workspace {
   std::vector<double> cost;         // cost of each of them
   std::vector<double> by_sample;    // cost indexed by sample, +infinity outside the selection
   std::vector<double> turn[2];      // each selected sample's circular-ray turn, positive and negative sense
+  std::vector<int> body_ids;        // samples within reach of the tool's body
   AxialTouchScratch touch;          // for the final touch on an exact surface (smooth models of meshes)
   explicit Workspace(int samples) : by_sample(samples, kInf) {}
 };
@@ -100,10 +102,25 @@ struct Planner::Impl {
   // The surface axial gaps are measured on: the exact one, else the planning surface with its own index.
   ExactSurface gap_surface() const { return exact ? exact->view : ExactSurface{surface, index, neighbours}; }
 
+  // The tool's body, shank and holder, bottom up (vcrf/tool_body.h).
+  std::vector<ToolCylinder> body = opt.body.cylinders(cutter);
+
   PositionReport plan(const Vec2& xy, PositionKind kind, Workspace& work) const {
     PositionReport report = plan_on_surface(xy, kind, work);
     if (exact) report.evaluations += touch_exact_surface(report.position, work.touch);
+    check_body(report.position, work.body_ids);
     return report;
+  }
+  /// Marks a cut pose BodyCollision when a sample of the planning surface (or of the exact one it
+  /// stands in for) lies deeper than the drop tolerance inside the body, shank or holder.
+  void check_body(ToolPosition& pos, std::vector<int>& ids) const {
+    if (pos.kind != PositionKind::Cut || pos.status == ContactStatus::NoSurface || !pos.p1) return;
+    const auto hit = [&](const PartSurface& s, const ShadowIndex& idx) {
+      return deepest_body_intrusion(body, pos.tip, pos.axis, s.samples(), idx, s.bounds().max.z(),
+                                    opt.drop_tolerance_mm, ids).has_value();
+    };
+    if (hit(surface, index) || (exact && hit(exact->view.surface, exact->index)))
+      pos.status = ContactStatus::BodyCollision;
   }
   PositionReport plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work) const;
   /// Moves a cut pose along its axis to touch the exact surface; returns the evaluations spent.
@@ -133,10 +150,13 @@ Planner::Planner(const PartSurface& surface, const Cutter& cutter, const PlanOpt
     msg << "starts per search must be 1 to " << kMaxStartsPerSearch << ", got " << options.starts_per_search;
   if (!msg.str().empty()) throw InputError(msg.str());
   if (surface.samples().size() == 0) throw InputError("the surface has no samples");
+  options.body.validate(cutter);
   impl_ = std::make_unique<Impl>(surface, cutter, options);
 }
 
 Planner::~Planner() = default;
+
+const std::vector<ToolCylinder>& Planner::tool_body() const { return impl_->body; }
 
 PositionReport Planner::plan_position(const Vec2& xy, PositionKind kind) const {
   Workspace work(impl_->surface.samples().size());
@@ -293,6 +313,8 @@ ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
     AxialTouchScratch scratch;
     (void)im.touch_exact_surface(out, scratch);
   }
+  std::vector<int> ids;
+  im.check_body(out, ids);
   return out;
 }
 

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "verify/body_check.h"
 #include "verify/motion.h"
 #include "verify/penetration.h"
 #include "verify/report_building.h"
@@ -522,6 +523,7 @@ double highest_vertex_z(const TriangleMesh& mesh) {
 VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, const Cutter& cutter,
                              const VerifyOptions& options) {
   check_inputs(path, mesh, cutter, options);
+  options.body.validate(cutter);
   PositionVerifier verifier(mesh, cutter, options);
   VerifyReport report;
   report.grid_u = static_cast<int>(mesh.triangles.size());
@@ -530,6 +532,10 @@ VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, con
       path, cutter, options, highest_vertex_z(mesh),
       [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); },
       [&](const Vec3& tip, const Vec3& axis) { return verifier.depth_of_pose(tip, axis); }, report);
+  verify::check_tool_body(path, cutter, options,
+                          verify::BodyPoints(verify::mesh_body_points(mesh, options.sample_spacing_mm),
+                                             options.sample_spacing_mm),
+                          report);
   return report;
 }
 

@@ -120,6 +120,21 @@ void describe_motion(std::ostringstream& out, const VerifyReport& report) {
     out << "    ... and " << report.moves_gouging - kListedFailures << " more\n";
 }
 
+void describe_body(std::ostringstream& out, const VerifyReport& report) {
+  out << "  tool body (body face, body, shank, holder): " << report.body_collisions.size() << " collisions\n";
+  int listed = 0;
+  for (const BodyCollisionCheck& c : report.body_collisions) {
+    if (listed++ == kListedFailures) {
+      out << "    ... and " << report.body_collisions.size() - kListedFailures << " more\n";
+      break;
+    }
+    out << "    the " << c.cylinder << " meets the part at row " << c.from << " (pass " << c.pass << ", index "
+        << c.index << ")";
+    if (c.to >= 0) out << ", moving to row " << c.to << " (at s " << c.s << ")";
+    out << ": point " << verify::describe(c.point) << " " << mm(c.depth_mm) << " inside it\n";
+  }
+}
+
 }  // namespace
 
 std::string format_verify_report(const VerifyReport& report, const VerifyOptions& options) {
@@ -147,6 +162,7 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
     out << mm(report.worst_contact_error_mm) << " at " << name_position(report, report.worst_contact_position)
         << "\n";
   describe_motion(out, report);
+  describe_body(out, report);
   list_failures(out, report, true);
   list_failures(out, report, false);
   return out.str();

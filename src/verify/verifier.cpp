@@ -13,6 +13,7 @@
 #include <cmath>
 #include <memory>
 
+#include "verify/body_check.h"
 #include "verify/face_samples.h"
 #include "verify/motion.h"
 #include "verify/penetration.h"
@@ -325,6 +326,10 @@ VerifyReport verify_faces(const Toolpath& path, const Part& part, const Cutter& 
       path, cutter, options, part_top_z(part, samples),
       [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); },
       [&](const Vec3& tip, const Vec3& axis) { return verifier.depth_of_pose(tip, axis); }, report);
+  std::vector<Vec3> points;
+  points.reserve(samples.samples().size());
+  for (const FaceSample& s : samples.samples()) points.push_back(s.p);
+  verify::check_tool_body(path, cutter, options, verify::BodyPoints(std::move(points), samples.coverage_mm()), report);
   return report;
 }
 
@@ -334,6 +339,7 @@ VerifyReport verify_toolpath(const Toolpath& path, const Part& part, const Cutte
                              const VerifyOptions& options) {
   if (const TriangleMesh* mesh = part.mesh()) return verify_toolpath(path, *mesh, cutter, options);
   verify::check_inputs(path, cutter, options);
+  options.body.validate(cutter);
   return verify_faces(path, part, cutter, options);
 }
 
