@@ -21,6 +21,7 @@ add_executable(vcrf_tests
   planner/random_patches_test.cpp
   planner/parallel_plan_test.cpp
   planner/retilt_and_axial_gap_test.cpp
+  planner/tool_body_test.cpp
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
@@ -67,6 +68,8 @@ add_test(NAME cli_verify_motion
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verify_motion.sh)
 add_test(NAME cli_bad_mesh
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_mesh.sh)
+add_test(NAME cli_body
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/body.sh)
 add_test(NAME cli_bad_input
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh)
 add_test(NAME cli_motion
