@@ -441,7 +441,7 @@ TEST(MeshVerifier, RejectsBadMeshesPositionsAndOptions) {
   TriangleMesh nan_vertex = square_mesh();
   nan_vertex.vertices[2].z() = std::nan("");
   EXPECT_THROW((void)verify_toolpath(ok, nan_vertex, torus()), InputError);
-  EXPECT_THROW((void)verify_toolpath(ok, square_mesh(), torus(), VerifyOptions{1e-3, 0.0, -1, {}, true}), InputError);
+  EXPECT_THROW((void)verify_toolpath(ok, square_mesh(), torus(), VerifyOptions{1e-3, 0.0, -1, {}, true, {}}), InputError);
   EXPECT_THROW((void)verify_toolpath(ok, square_mesh(), Cutter{CutterKind::Torus, 0.0, 6.0}), InputError);
 
   ToolPosition nan_tip = cut_at(Vec3(20, std::nan(""), 0));

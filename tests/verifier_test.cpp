@@ -499,8 +499,8 @@ TEST(Verifier, RejectsBadPositionsAndOptions) {
   bad_lift.kind = PositionKind::Lift;
   EXPECT_THROW((void)verify_toolpath(path_of({bad_lift}), plane, torus()), InputError);
   const Toolpath ok = path_of({cut_at(Vec3(20, 20, 0))});
-  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{1e-3, 0.0, -1, {}, true}), InputError);
-  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{-1.0, 0.2, -1, {}, true}), InputError);
+  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{1e-3, 0.0, -1, {}, true, {}}), InputError);
+  EXPECT_THROW((void)verify_toolpath(ok, plane, torus(), VerifyOptions{-1.0, 0.2, -1, {}, true, {}}), InputError);
   EXPECT_THROW((void)verify_toolpath(ok, plane, Cutter{CutterKind::Torus, 0.0, 6.0}), InputError);
   try {
     (void)verify_toolpath(path_of({cut_at(Vec3(20, 20, 0)), long_axis}), plane, torus());

@@ -34,7 +34,9 @@ apart (x = 0, 18, ..., 144, 150), positions 2 mm apart.
 paper's footprint for a built-in surface, else the part's XY bounds, with a lift one step before and
 after each pass), nothing clipped or linked.
 --format apt writes APT CL data, --format gcode 5-axis G-code for the machine file given by --machine
-(docs/post-processing.md); vcrf post converts a toolpath written earlier.)";
+(docs/post-processing.md); vcrf post converts a toolpath written earlier.
+Positions where the cutter's body, shank or holder (--body-face, --body-length, --shank, --holder;
+docs/cutters.md) would meet the part are not cut: status body-collision, and a warning.)";
 
 struct Range {
   double lo = INFINITY, hi = -INFINITY;

@@ -24,8 +24,9 @@ checked too: every move between consecutive rows of one pass and every move to o
 (retract, rapid, approach), as planned: tip linear, axis interpolated linearly and renormalised,
 measured at sub-steps that move no point of the cutter more than half the sample spacing, refined
 around the deepest (docs/verifier.md). Every row and move is also checked against the cutter's body,
-shank and holder (coaxial cylinders, docs/cutters.md): any part point inside one is a collision. Exits 1 if a position or a move gouges deeper than the
-tolerance, a contact is off by more than it, the body meets the part, or the toolpath has no cut row (nothing to check).
+shank and holder (coaxial cylinders, docs/cutters.md): any part point inside one is a collision.
+Exits 1 if a position or a move gouges deeper than the tolerance, a contact is off by more than it,
+the body meets the part, or the toolpath has no cut row (nothing to check).
 --positions-only: positions only, as before (the motion is not checked, nor the simulation judged).
 
 --simulate also sweeps the tool along each pass (tip and axis interpolated linearly between

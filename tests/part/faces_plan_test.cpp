@@ -151,7 +151,9 @@ TEST_P(SameSurfaceWrittenDifferently, SplitIntoFourPatchesPlansTheSameToolpath) 
     const Vec2 uv = p.p1->head<2>() / 150;  // the paper's square: x = 150 u, y = 150 v
     const int expected = (uv.x() > 0.37 ? 1 : 0) + (uv.y() > 0.61 ? 2 : 0);
     const bool on_seam = std::abs(uv.x() - 0.37) < 1e-6 || std::abs(uv.y() - 0.61) < 1e-6;
-    if (!on_seam) EXPECT_EQ(p.p1_face, expected) << "P at " << p.p1->transpose();
+    if (!on_seam) {
+      EXPECT_EQ(p.p1_face, expected) << "P at " << p.p1->transpose();
+    }
   }
   for (int f = 0; f < 4; ++f) EXPECT_GT(on_each[f], 20) << "face " << f;
 }

@@ -221,7 +221,9 @@ TEST(ToolBody, MotionSkipsTheStationsOverThePinAndItsLinksClearTheHolder) {
   ASSERT_TRUE(report.first_body_collision);
   for (const ToolPosition& p : path.positions) {
     EXPECT_NE(p.status, ContactStatus::BodyCollision);
-    if (is_link(p.kind)) EXPECT_GE(lowest_assembly_z(kCutter, planner.tool_body(), p.tip, p.axis), 20 - 1e-9);
+    if (p.kind == PositionKind::Retract || p.kind == PositionKind::Rapid) {  // the pin's top 20 + clearance 5
+      EXPECT_GE(lowest_assembly_z(kCutter, planner.tool_body(), p.tip, p.axis), 25 - 1e-9);
+    }
   }
   VerifyOptions vo;
   vo.body = body;
