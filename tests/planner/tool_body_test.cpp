@@ -137,8 +137,13 @@ TEST(ToolBody, PlannerRefusesThePosesOverAPinInsideTheRingAndKeepsThoseBesideIt)
   const ToolPosition over = planner.plan_position(Vec2(0, 0)).position;
   EXPECT_EQ(over.status, ContactStatus::BodyCollision);
   EXPECT_NEAR(over.tip.z(), 0, 1e-3) << "the cutting edge alone rests on the plane";
-  const ToolPosition near = planner.plan_position(Vec2(0.3, 0.2)).position;
+  // Off centre by less than the hole's 0.7 mm less the pin's half-diagonal, the pin still passes through.
+  const ToolPosition near = planner.plan_position(Vec2(0.05, -0.05)).position;
   EXPECT_EQ(near.status, ContactStatus::BodyCollision);
+  // 1 mm off centre the ring's inner edge catches the pin's top: the cutting edge rests on it, a cut.
+  const ToolPosition caught = planner.plan_position(Vec2(1, 0)).position;
+  EXPECT_NE(caught.status, ContactStatus::BodyCollision);
+  EXPECT_GT(caught.tip.z(), 10);
   // 15 mm away neither the torus (reach 12.7 mm) nor the body reaches the pin.
   const ToolPosition beside = planner.plan_position(Vec2(15, 0)).position;
   EXPECT_NE(beside.status, ContactStatus::BodyCollision);
@@ -227,6 +232,7 @@ TEST(ToolBody, MotionSkipsTheStationsOverThePinAndItsLinksClearTheHolder) {
   }
   VerifyOptions vo;
   vo.body = body;
+  vo.sample_spacing_mm = 0.4;
   const VerifyReport verified = verify_toolpath(path, mesh, kCutter, vo);
   EXPECT_TRUE(verified.body_collisions.empty()) << format_verify_report(verified, vo);
 }
