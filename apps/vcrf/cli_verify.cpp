@@ -1,6 +1,7 @@
 // vcrf verify: checks a toolpath against a surface and a cutter with the independent verifier, and
 // with --simulate also simulates the machined surface (scallops and gouges between positions).
 #include <iostream>
+#include <map>
 
 #include "cli_common.h"
 #include "commands.h"
@@ -48,6 +49,20 @@ MapExtreme covered_gouge(const HeightMap& map) {
   return worst;
 }
 
+/// Warns when the toolpath's provenance names other tool-body options than the check uses: a path
+/// planned for a short holder and checked without one proves nothing about that holder.
+void warn_if_other_body(const Toolpath& path, const BodyArgs& body, const std::string& file, bool quiet) {
+  if (quiet) return;
+  const std::map<std::string, std::string>& planned = path.provenance.options;
+  for (const auto& [name, value] : {std::pair{"body-face", body.body_face}, std::pair{"body-length", body.body_length},
+                                    std::pair{"shank", body.shank}, std::pair{"holder", body.holder}}) {
+    const auto it = planned.find(name);
+    if (it == planned.end() || it->second == value) continue;
+    std::cerr << "vcrf: warning: " << file << " was planned with --" << name << " " << it->second
+              << ", checked with " << (value.empty() ? "none" : value) << "\n";
+  }
+}
+
 }  // namespace
 
 int run_verify(const std::vector<std::string>& args) {
@@ -90,6 +105,7 @@ int run_verify(const std::vector<std::string>& args) {
   opt.contact_tolerance_mm = contact_tolerance(contact_tolerance_text, part, opt.tolerance_mm, contact_note);
   const Toolpath path = read_toolpath(toolpath_file);
   check_planned_cutter(path, cutter, toolpath_file);
+  warn_if_other_body(path, body_args, toolpath_file, quiet);
   opt.check_motion = vm.count("positions-only") == 0;
   ProgressDisplay verifying("verifying", opt.check_motion ? "rows and moves" : "positions", !quiet);
   opt.progress = [&](std::size_t done, std::size_t total) { verifying.update(done, total); };

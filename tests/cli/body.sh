@@ -51,5 +51,10 @@ grep -q "would meet the part" "$work/motion.err" || fail "motion plan printed no
 grep -q "tool body (body face, body, shank, holder): 0 collisions" "$work/mverify.out" ||
   fail "the motion's body collides: $(grep -A3 'tool body' "$work/mverify.out")"
 
+# Checked without the holder it was planned for: a warning names the option.
+"$VCRF" verify --toolpath "$work/motion.json" --surface "$work/pin.obj" --body-length 10 --positions-only \
+  --contact-tolerance auto > /dev/null 2> "$work/other.err"
+grep -q "planned with --holder 40,50, checked with none" "$work/other.err" || fail "no warning of another holder: $(cat "$work/other.err")"
+
 if [ $failures -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "all body checks passed"
