@@ -240,7 +240,7 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
 
   RefinedPasses all;
   for (RefinedPasses& p : passes) all.append(std::move(p));
-  Toolpath path = link_passes(all, part, cutter, options, report);
+  Toolpath path = link_passes(all, part, cutter, planner.tool_body(), options, report);
   out.passes = static_cast<int>(out.offsets_mm.size());
   out.passes_tried = placer.tried();
   out.cutting_length_mm = cutting_length_mm(path);

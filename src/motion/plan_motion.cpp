@@ -33,6 +33,9 @@ void RefinedPasses::append(RefinedPasses&& other) {
   counts.off_part += other.counts.off_part;
   counts.edge_contacts += other.counts.edge_contacts;
   counts.short_segments += other.counts.short_segments;
+  if (counts.body_collisions == 0 && other.counts.first_body_collision)
+    counts.first_body_collision = other.counts.first_body_collision;
+  counts.body_collisions += other.counts.body_collisions;
   refinement += other.refinement;
   passes += other.passes;
   stations += other.stations;
@@ -65,16 +68,32 @@ RefinedPasses refine_passes(const Planner& planner, const PartRegion& region, co
                    for (std::size_t k = begin; k < end; ++k)
                      refined[k] = refine_segment(planner, stretches[k], refine, on_part);
                  });
+  // A position the refinement re-tilted may have brought the body onto the part: the segment ends
+  // there and the next one starts after it.
+  const auto keep = [&](std::vector<ToolPosition>&& s) {
+    if (s.size() >= 2) out.segments.push_back(std::move(s));
+    else if (!s.empty()) ++out.counts.short_segments;
+  };
   for (RefinedSegment& r : refined) {
     out.refinement += r.report;
-    for (auto& s : r.segments)
-      if (s.size() >= 2) out.segments.push_back(std::move(s));
-      else if (!s.empty()) ++out.counts.short_segments;
+    for (auto& s : r.segments) {
+      std::vector<ToolPosition> clear_run;
+      for (ToolPosition& p : s) {
+        if (p.status != ContactStatus::BodyCollision) {
+          clear_run.push_back(std::move(p));
+          continue;
+        }
+        if (out.counts.body_collisions++ == 0) out.counts.first_body_collision = p.tip;
+        keep(std::move(clear_run));
+        clear_run.clear();
+      }
+      keep(std::move(clear_run));
+    }
   }
   return out;
 }
 
-Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const Cutter& cutter,
+Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const Cutter& cutter, const ToolBody& body,
                      const MotionOptions& options, MotionReport* report) {
   const auto& segments = passes.segments;
   const SegmentRefinementReport& refinement = passes.refinement;
@@ -92,7 +111,7 @@ Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const
   out.largest_axis_step_deg = refinement.largest_axis_step_after_deg;
   out.largest_chord_gouge_mm = refinement.largest_chord_gouge_after_mm;
   Toolpath path;
-  path.positions = link_segments(segments, cutter, part.bounds().max.z(), options, out.clearance_z_mm);
+  path.positions = link_segments(segments, cutter, body, part.bounds().max.z(), options, out.clearance_z_mm);
   out.passes = passes.passes;
   out.stations = passes.stations;
   out.segments = static_cast<int>(segments.size());
@@ -101,6 +120,8 @@ Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const
   out.off_part = passes.counts.off_part;
   out.edge_contacts = passes.counts.edge_contacts;
   out.short_segments = passes.counts.short_segments;
+  out.body_collisions = passes.counts.body_collisions;
+  out.first_body_collision = passes.counts.first_body_collision;
   if (report) *report = out;
   return path;
 }
@@ -110,7 +131,8 @@ Toolpath plan_motion(const Planner& planner, const PartSurface& part, const Cutt
   options.validate();
   const PartRegion region(part, options.boundary);
   const RasterLayout layout = raster_layout(region, options);
-  return link_passes(refine_passes(planner, region, layout, options, run), part, cutter, options, report);
+  return link_passes(refine_passes(planner, region, layout, options, run), part, cutter, planner.tool_body(), options,
+                     report);
 }
 
 }  // namespace vcrf
