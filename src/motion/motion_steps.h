@@ -32,6 +32,7 @@ struct RefinedPasses {
 /// Joins the segments with links (retract, rapid, approach) and fills `report`.
 /// @throw InputError when no segment remains.
 [[nodiscard]] Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const Cutter& cutter,
-                                   const ToolBody& body, const MotionOptions& options, MotionReport* report);
+                                   const std::vector<ToolCylinder>& body, const MotionOptions& options,
+                                   MotionReport* report);
 
 }  // namespace vcrf

@@ -93,7 +93,8 @@ RefinedPasses refine_passes(const Planner& planner, const PartRegion& region, co
   return out;
 }
 
-Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const Cutter& cutter, const ToolBody& body,
+Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const Cutter& cutter,
+                     const std::vector<ToolCylinder>& body,
                      const MotionOptions& options, MotionReport* report) {
   const auto& segments = passes.segments;
   const SegmentRefinementReport& refinement = passes.refinement;
