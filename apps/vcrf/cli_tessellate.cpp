@@ -9,7 +9,6 @@
 #include "commands.h"
 #include "vcrf/error.h"
 #include "vcrf/mesh_export.h"
-#include "vcrf/surface_io.h"
 #include "vcrf/tessellate.h"
 
 namespace vcrf::cli {

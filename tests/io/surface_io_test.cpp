@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "vcrf/error.h"
+#include "vcrf/part_io.h"
 #include "vcrf/surface_io.h"
 
 namespace vcrf {
@@ -31,7 +32,7 @@ TEST(SurfaceIo, MalformedInputNamesTheProblem) {
             std::string::npos);
   EXPECT_NE(message(R"({"type": "bezier", "control_points": [[[0,0,0],[1,0,0]],[[0,1,1e999],[1,1,0]]]})").find("overflow"),
             std::string::npos);
-  EXPECT_THROW((void)load_surface("/no/such/file.json"), InputError);
+  EXPECT_THROW((void)load_part("/no/such/file.json"), InputError);
 }
 
 }  // namespace
