@@ -63,8 +63,29 @@ void prepare_post(const po::variables_map& vm, const std::string& format, PostAr
   }
 }
 
+namespace {
+
+/// A program must never drive the tool's body, shank or holder into the part: a toolpath holding cut
+/// positions refused for the body (the paper's scheme keeps them, with their status) is not posted.
+void refuse_body_collisions(const Toolpath& path) {
+  int count = 0;
+  const ToolPosition* first = nullptr;
+  for (const ToolPosition& p : path.positions)
+    if (p.kind == PositionKind::Cut && p.status == ContactStatus::BodyCollision && count++ == 0) first = &p;
+  if (!first) return;
+  std::ostringstream msg;
+  msg << count << " cut position" << (count == 1 ? " is" : "s are") << " refused for the tool's body (status "
+      << "body-collision), the first pass " << first->pass << " index " << first->index << " with its tip at ("
+      << first->tip.x() << ", " << first->tip.y() << ", " << first->tip.z() << "): a program would drive the body, "
+      << "shank or holder into the part; plan as motion (the default never cuts them) or change the tool";
+  throw InputError(msg.str());
+}
+
+}  // namespace
+
 PostOutcome write_post_output(const Toolpath& path, const Cutter& cutter, const std::string& format, const PostArgs& args,
                               const std::string& out) {
+  refuse_body_collisions(path);
   if (format == "apt") {
     write_file_atomically(out, toolpath_to_apt(path, cutter, args.apt));
     return {};

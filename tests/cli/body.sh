@@ -36,6 +36,8 @@ expect_refusal shank_absurd "shank" verify --toolpath "$work/none.csv" --surface
 grep -q '"body-collision"' "$work/pin.json" || fail "no body-collision status in the positions-only JSON"
 grep -q "body, shank or holder would meet the part" "$work/plan.err" || fail "plan printed no body warning: $(cat "$work/plan.err")"
 grep -q '"body-face": "ri"' "$work/pin.json" || fail "the body options are not in the JSON's provenance"
+# ... post refuses to write a program of it (exit 2, nothing written) ...
+expect_refusal post_body_collision "body-collision" post --toolpath "$work/pin.json" --out "$work/out.apt"
 # ... and verify refuses that toolpath: it holds rows whose body contains the pin.
 "$VCRF" verify --toolpath "$work/pin.json" --surface "$work/pin.obj" --positions-only > "$work/verify.out" 2>&1
 rc=$?
