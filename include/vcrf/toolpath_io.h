@@ -13,6 +13,8 @@ enum class ToolpathFormat { Csv, Json };
 /// The exact CSV header line (without newline).
 [[nodiscard]] const std::string& toolpath_csv_header();
 
+/// @throw InputError for a toolpath with cut positions of status body-collision: CSV has no status
+/// column, so they would read back as cuts (JSON keeps them).
 [[nodiscard]] std::string toolpath_to_csv(const Toolpath& path);
 [[nodiscard]] std::string toolpath_to_json(const Toolpath& path);
 

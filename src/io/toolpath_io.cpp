@@ -267,6 +267,15 @@ const std::string& toolpath_csv_header() {
 }
 
 std::string toolpath_to_csv(const Toolpath& path) {
+  // The CSV has no status column: a cut row refused for the tool's body would read back as a cut, and a
+  // post would drive the body into the part. Such a toolpath is written as JSON only.
+  const auto refused = std::count_if(path.positions.begin(), path.positions.end(), [](const ToolPosition& p) {
+    return p.kind == PositionKind::Cut && p.status == ContactStatus::BodyCollision;
+  });
+  if (refused > 0)
+    throw InputError(std::to_string(refused) + " cut position" + (refused == 1 ? " is" : "s are") +
+                     " refused for the tool's body (status body-collision), which CSV cannot say (it would read back "
+                     "as a cut): write JSON (--format json or an --out ending in .json), or plan as motion");
   std::string out = toolpath_csv_header() + "\n";
   auto point = [&](const std::optional<Vec3>& p) {
     if (!p) return std::string(",,");

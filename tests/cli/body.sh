@@ -38,6 +38,9 @@ grep -q "body, shank or holder would meet the part" "$work/plan.err" || fail "pl
 grep -q '"body-face": "ri"' "$work/pin.json" || fail "the body options are not in the JSON's provenance"
 # ... post refuses to write a program of it (exit 2, nothing written) ...
 expect_refusal post_body_collision "body-collision" post --toolpath "$work/pin.json" --out "$work/out.apt"
+# ... and it is not written as CSV, which has no status column (its rows would read back as cuts).
+expect_refusal csv_body_collision "body-collision" plan --surface "$work/pin.obj" --positions-only --x-start -10 \
+  --x-end 10 --side-step 10 --forward-step 2 --out "$work/out.csv"
 # ... and verify refuses that toolpath: it holds rows whose body contains the pin.
 "$VCRF" verify --toolpath "$work/pin.json" --surface "$work/pin.obj" --positions-only > "$work/verify.out" 2>&1
 rc=$?
