@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <string_view>
 
 #include "io/file_reading.h"
 #include "vcrf/error.h"
@@ -149,10 +150,11 @@ PartLoadOptions PartArgs::options() const {
 
 Part load_part(const std::string& spec, const PartArgs& args, bool quiet) {
   Part part = vcrf::load_part(spec, args.options());
+  constexpr std::string_view kWarning = "warning: ";  // how load_part marks a note that is a warning
   if (!quiet)
     for (const std::string& note : part.notes()) {
-      if (note.rfind("warning: ", 0) == 0)
-        std::cerr << "vcrf: warning: " << spec << ": " << note.substr(9) << "\n";
+      if (note.starts_with(kWarning))
+        std::cerr << "vcrf: warning: " << spec << ": " << note.substr(kWarning.size()) << "\n";
       else
         std::cerr << "vcrf: " << spec << ": " << note << "\n";
     }

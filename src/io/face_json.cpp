@@ -7,6 +7,14 @@
 #include "vcrf/input_limits.h"
 
 namespace vcrf {
+
+nlohmann::json json_document(const std::string& text, const std::string& origin) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(origin + ": malformed JSON: " + e.what());
+  }
+}
 namespace {
 
 using nlohmann::json;

@@ -13,6 +13,9 @@
 
 namespace vcrf {
 
+/// The JSON document in `text`. @throw InputError "origin: malformed JSON: ..." if it does not parse.
+[[nodiscard]] nlohmann::json json_document(const std::string& text, const std::string& origin);
+
 /// The face an object describes, by its "type". `origin` names the object in every message
 /// ("part.json: patches[1]"), followed by the JSON path of the problem ("knots_u[3] is smaller than
 /// knots_u[2]").

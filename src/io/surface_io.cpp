@@ -8,13 +8,7 @@
 namespace vcrf {
 
 BezierPatch parse_bezier_json(const std::string& text, const std::string& origin) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(origin + ": malformed JSON: " + e.what());
-  }
-  return bezier_from_json(doc, origin);
+  return bezier_from_json(json_document(text, origin), origin);
 }
 
 }  // namespace vcrf

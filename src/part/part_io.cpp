@@ -14,12 +14,7 @@ namespace {
 /// A surface JSON file: one face ({"type": "bezier"} or {"type": "nurbs"}) or a part of several
 /// ({"type": "part", "patches": [face, ...]}).
 Part part_from_json(const std::string& text, const std::string& origin) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(origin + ": malformed JSON: " + e.what());
-  }
+  const nlohmann::json doc = json_document(text, origin);
   if (!doc.is_object()) throw InputError(origin + ": expected a JSON object with a \"type\"");
   const auto type = doc.find("type");
   if (type == doc.end() || !type->is_string())

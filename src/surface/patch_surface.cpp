@@ -43,7 +43,6 @@ PatchSurface::PatchSurface(std::vector<PartFace> faces, double spacing_mm) : fac
     sample_face(f, spacing_mm);
     xy_inverses_.push_back(std::make_unique<FaceXYInverse>(faces_[f]));
   }
-  if (face_count() == 1) samples_.faces.clear();  // one face: face_of() is 0 for every sample
 }
 
 void PatchSurface::sample_face(int f, double spacing_mm) {

@@ -27,8 +27,7 @@ PlanOptions tight() {
 
 /// The cylinder y^2 + (z - zc)^2 = rc^2, x in [-30, 30], over the arc of +-theta about its top: along u
 /// a line (degree 1), along v the rational quadratic arc with middle weight cos(theta) (The NURBS Book,
-/// eq. 7.33), its middle control point at rc / cos(theta) above the axis. With `extra_knot` a knot is
-/// inserted in v by hand: the same surface.
+/// eq. 7.33), its middle control point at rc / cos(theta) above the axis.
 NurbsData cylinder(double zc, double rc, double theta) {
   NurbsData d;
   d.degree_u = 1, d.degree_v = 2;
