@@ -300,8 +300,8 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
 
 void MeshSurface::add_vertex_samples() {
   // The mesh's vertices are samples too, joined by the mesh's own triangles: on a mesh the optima sit
-  // on vertices and along creases, which grid samples straddle.
-  const int first = samples_.size();
+  // on vertices and along creases, which grid samples straddle. A vertex no triangle uses is not on
+  // the part (a file's leftover, or the inside of a hole cut by deleting faces): no sample.
   std::vector<Vec3> normal_sum(mesh_.vertices.size(), Vec3::Zero());
   std::vector<int> incident(mesh_.vertices.size(), -1);
   for (size_t k = 0; k < mesh_.triangles.size(); ++k) {
@@ -310,17 +310,19 @@ void MeshSurface::add_vertex_samples() {
     if (n.z() < 0) n = -n;
     for (int v : t) normal_sum[v] += n, incident[v] = static_cast<int>(k);
   }
+  std::vector<int> sample_of(mesh_.vertices.size(), -1);
   for (size_t v = 0; v < mesh_.vertices.size(); ++v) {
-    const int corner = incident[v] < 0 ? 0 : static_cast<int>(std::find(mesh_.triangles[incident[v]].begin(),
-                                                                          mesh_.triangles[incident[v]].end(), v) -
-                                                                mesh_.triangles[incident[v]].begin());
+    if (incident[v] < 0) continue;
+    const int corner = static_cast<int>(std::find(mesh_.triangles[incident[v]].begin(), mesh_.triangles[incident[v]].end(), v) -
+                                        mesh_.triangles[incident[v]].begin());
+    sample_of[v] = samples_.size();
     samples_.points.push_back(mesh_.vertices[v]);
     samples_.normals.push_back(normal_sum[v].norm() > 0 ? Vec3(normal_sum[v].normalized()) : Vec3(0, 0, 1));
     samples_.params.push_back(mesh_.vertices[v].head<2>());
     samples_.source_triangles.push_back(incident[v]);
     samples_.source_barycentric.push_back(Vec3::Unit(corner));
   }
-  for (const auto& t : mesh_.triangles) samples_.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+  for (const auto& t : mesh_.triangles) samples_.triangles.push_back({sample_of[t[0]], sample_of[t[1]], sample_of[t[2]]});
 }
 
 MeshSurface::~MeshSurface() = default;
