@@ -24,17 +24,26 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDeg = std::numbers::pi / 180;
-/// Radius about P (mm) inside which a second contact counts as P's own limit: there the circular rays'
-/// angles tend, direction by direction, to finite limits as the point nears P (docs/method.md,
-/// "Tilt limit at P").
-constexpr double kNearP = 0.05;
+/// Radius about P inside which a second contact counts as P's own limit, as a fraction of Ri (0.05 mm
+/// at the paper's Ri = 6 mm): there the circular rays' angles tend, direction by direction, to finite
+/// limits as the point nears P (docs/method.md, "Tilt limit at P"), and carry an error of about theta / r
+/// from an error theta in P's tangent plane. Both depend on the distance to P relative to the tool, so
+/// the radius scales with it: a fixed 0.05 mm swallowed every second contact of the paper's tool scaled
+/// to 1e-3 (the tool turned to P's curvature limit through them), and at 1e3 to 1e4 let a spurious
+/// contact 0.07 mm from P stop the tilt short (tests/geometry/hostile_geometry_test.cpp).
+constexpr double kNearPPerRi = 0.05 / 6;
 /// The drop is refined until its moves gain less than this (mm), far below any drop tolerance: the
 /// circular rays fired from P's neighbourhood are only as good as P and the tool's height (an error
 /// that tilts the tool's tangent plane at P by theta moves their angles by about theta / r at distance r).
 constexpr double kDropSettle = 1e-13;
 /// Circular rays are not fired from within this distance of P (mm): the closed form's B = |S - O1|^2 - Ri^2
-/// vanishes at P and loses digits near it (relative error ~1e-14 mm^2 / B, with B ~ r^2).
+/// vanishes at P and loses digits near it (relative error ~1e-14 mm^2 / B, with B ~ r^2). For tools
+/// smaller than the paper's it shrinks with Ri (kExclusionPerRi, 1e-3 mm at Ri = 6 mm), as kNearPPerRi
+/// does; it does not grow past 1e-3 mm for larger ones: where P is not smooth (a corner) P's limit is
+/// read from the rays at this distance, and its error grows with it (Ri / 6000 = 2.5e-3 mm let a torus of
+/// Ri = 15 mm turn 1.5 um into the corner of a part smaller than itself).
 constexpr double kExclusion = 1e-3;
+constexpr double kExclusionPerRi = kExclusion / 6;
 /// Radius about P, in sample spacings, inside which circular-ray searches run in polar coordinates
 /// about P: the angles form a cone at P, whose valley a search in (u, v) would crawl down.
 constexpr double kPolarZoneSpacings = 3;
@@ -42,7 +51,7 @@ constexpr double kPolarZoneSpacings = 3;
 constexpr int kStartsOffered = 4;
 /// More starts than samples in any shadow is a typing error; the bound keeps kStartsOffered * starts an int.
 constexpr int kMaxStartsPerSearch = 100000;
-/// The polar grid about P: radii (log-spaced from kNearP to the polar zone) x directions, and how many of
+/// The polar grid about P: radii (log-spaced from near_p_mm to the polar zone) x directions, and how many of
 /// its discrete minima start searches. Where the surface is not smooth at P (meshes, patch edges) the
 /// valleys running out from P are narrow and the grid is finer.
 struct PolarGrid {
@@ -85,6 +94,8 @@ struct Planner::Impl {
   double step_stop_mm;
   double tilt_settle;
   double polar_zone_mm;  // circular-ray searches this close to P run in polar coordinates about P
+  double near_p_mm;      // a second contact this close to P is P's own limit (kNearPPerRi)
+  double exclusion_mm;   // no circular ray is fired this close to P (kExclusion)
 
   Impl(const PartSurface& s, const Cutter& c, const PlanOptions& o)
       : surface(s),
@@ -94,7 +105,9 @@ struct Planner::Impl {
         neighbours(s.samples()),
         step_stop_mm(0.01 * std::min(o.drop_tolerance_mm, o.tilt_tolerance_deg * kDeg * c.ri)),
         tilt_settle(1e-3 * o.tilt_tolerance_deg * kDeg),
-        polar_zone_mm(kPolarZoneSpacings * s.samples().spacing_mm) {}
+        polar_zone_mm(kPolarZoneSpacings * s.samples().spacing_mm),
+        near_p_mm(kNearPPerRi * c.ri),
+        exclusion_mm(std::min(kExclusion, kExclusionPerRi * c.ri)) {}
 
   // Where the surface stands in for an exact one (a smooth fit to a mesh), each pose finally touches that.
   std::unique_ptr<IndexedSurface> exact =
@@ -197,7 +210,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   const SampleSet& samples = surface.samples();
   const double max_tilt = opt.max_tilt_deg * kDeg;
   const auto turn = [&](const Vec3& s) {
-    if ((s - p.p).squaredNorm() < kExclusion * kExclusion) return kInf;
+    if ((s - p.p).squaredNorm() < exclusion_mm * exclusion_mm) return kInf;
     const double beta = fire_circular_ray(cutter, frame.local(s), sense);
     return beta <= max_tilt ? beta : kInf;
   };
@@ -215,7 +228,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   };
   std::vector<Start> from_list;
   const PolarGrid grid = smooth_at_p ? kPolarSmooth : kPolarRough;
-  for (const Vec2& uv : polar_starts(surface, p, cost_fn, kNearP, polar_zone_mm, grid.radii, grid.angles, grid.starts))
+  for (const Vec2& uv : polar_starts(surface, p, cost_fn, near_p_mm, polar_zone_mm, grid.radii, grid.angles, grid.starts))
     from_list.push_back({p.face, uv, true});
   for (int start : starts(work, kStartsOffered * opt.starts_per_search)) {
     const int face = samples.face_of(start);
@@ -230,10 +243,10 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     // Searches near P run about P, in polar coordinates; one that leaves that zone, or enters it,
     // carries on in the other coordinates.
     const auto around_p = [&](const Vec2& at) {
-      // Where P is smooth its limit is the closed form (within kNearP): a search that runs down there
+      // Where P is smooth its limit is the closed form (within near_p_mm): a search that runs down there
       // has found P's limit and stops; elsewhere it runs on to the rays' own values next to P.
-      return smooth_at_p ? search_around(surface, p, at, cost_fn, kNearP, polar_zone_mm, step_stop_mm, tilt_settle, true)
-                         : search_around(surface, p, at, cost_fn, kExclusion, polar_zone_mm, step_stop_mm, tilt_settle);
+      return smooth_at_p ? search_around(surface, p, at, cost_fn, near_p_mm, polar_zone_mm, step_stop_mm, tilt_settle, true)
+                         : search_around(surface, p, at, cost_fn, exclusion_mm, polar_zone_mm, step_stop_mm, tilt_settle);
     };
     SurfaceSearchResult r =
         polar ? around_p(from)
@@ -260,7 +273,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     }
     if (!(r.value < kInf)) continue;
     if ((r.at.p - p.p).norm() >= polar_zone_mm) ends.push_back(r.at.p);
-    if (r.reached_centre || (r.at.p - p.p).norm() < kNearP) {
+    if (r.reached_centre || (r.at.p - p.p).norm() < near_p_mm) {
       out.limit = std::min(out.limit, r.value);  // the search ran into P: its neighbourhood's own limit
     } else if (r.value < out.separate) {
       out.separate = r.value;
@@ -271,7 +284,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   // was not searched (more minima than --starts) would otherwise let the tool turn into it.
   for (size_t k = 0; k < work.ids.size(); ++k) {
     const Vec3& q = samples.points[work.ids[k]];
-    if (work.cost[k] < out.separate && (q - p.p).norm() >= kNearP) {
+    if (work.cost[k] < out.separate && (q - p.p).norm() >= near_p_mm) {
       out.separate = work.cost[k];
       out.q = SurfacePoint{q, samples.params[work.ids[k]], false, samples.face_of(work.ids[k])};
     }
@@ -418,7 +431,7 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   for (size_t k = 0; k < work.ids.size(); ++k) {
     const Vec3& s = samples.points[work.ids[k]];
     double positive = kInf, negative = kInf;
-    if ((s - p.p).squaredNorm() >= kExclusion * kExclusion) {
+    if ((s - p.p).squaredNorm() >= exclusion_mm * exclusion_mm) {
       const CircularRayHit hit = fire_circular_ray(cutter, frame.local(s));
       positive = hit.positive <= max_tilt ? hit.positive : kInf;
       negative = hit.negative <= max_tilt ? hit.negative : kInf;
