@@ -61,6 +61,17 @@ set_source_files_properties(post/machine_test.cpp post/paper_run_round_trip_test
 target_link_libraries(vcrf_tests PRIVATE vcrf::core CGAL::CGAL GTest::gtest GTest::gtest_main vcrf_warnings)
 gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
 
+# Random and hostile geometry (issue 10 items 5 and 6): property tests over random parts, cutters and
+# footprints (seeds from VCRF_PROPERTY_SEED / VCRF_PROPERTY_CASES for long runs by hand: tests/property/),
+# and the hostile shapes (tests/geometry/). Their own binary, so that a long run by hand needs no other.
+add_executable(vcrf_geometry_tests
+  property/plan_properties_test.cpp
+  property/metamorphic_test.cpp
+  geometry/hostile_geometry_test.cpp)
+target_include_directories(vcrf_geometry_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vcrf_geometry_tests PRIVATE vcrf::core GTest::gtest GTest::gtest_main vcrf_warnings)
+gtest_discover_tests(vcrf_geometry_tests DISCOVERY_TIMEOUT 60)
+
 # End to end: the command line, as a user runs it.
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)
