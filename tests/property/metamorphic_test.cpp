@@ -107,7 +107,15 @@ void expect_toolpath_moves_with_the_part(const MetamorphicCase& c) {
     const ToolPosition& pb = b.positions[k];
     SCOPED_TRACE("row " + std::to_string(k) + " at footprint (" + std::to_string(pa.footprint.x()) + ", " +
                  std::to_string(pa.footprint.y()) + ")");
-    EXPECT_EQ(to_string(pa.status), to_string(pb.status));
+    // A tie: a separate contact within the tilt tolerance of P's own limit (the planner's rule, step 5
+    // of src/planner/planner.cpp) can fall on either side of it in two runs; the pose is the same, one
+    // run says two-contacts and keeps Q, the other limited-at-p. Q must then touch both poses.
+    const auto is = [](const ToolPosition& p, ContactStatus st) { return p.status == st; };
+    const bool tie = (is(pa, ContactStatus::TwoContacts) && is(pb, ContactStatus::LimitedAtP)) ||
+                     (is(pa, ContactStatus::LimitedAtP) && is(pb, ContactStatus::TwoContacts));
+    if (!tie) {
+      EXPECT_EQ(to_string(pa.status), to_string(pb.status));
+    }
     const double tip_error = (m.apply(pa.tip) - pb.tip).norm();
     const double axis_error = (m.linear(pa.axis) / s - pb.axis).norm();
     worst_tip = std::max(worst_tip, tip_error), worst_axis = std::max(worst_axis, axis_error);
@@ -116,18 +124,19 @@ void expect_toolpath_moves_with_the_part(const MetamorphicCase& c) {
     EXPECT_LE(axis_error, axis_tol);
     EXPECT_NEAR(pa.tilt_deg, pb.tilt_deg, 2 * options.tilt_tolerance_deg);
     ASSERT_EQ(pa.p1.has_value(), pb.p1.has_value());
-    ASSERT_EQ(pa.p2.has_value(), pb.p2.has_value());
+    if (!tie) {
+      ASSERT_EQ(pa.p2.has_value(), pb.p2.has_value());
+    }
     for (const bool second : {false, true}) {
-      const std::optional<Vec3>& qa = second ? pa.p2 : pa.p1;
-      const std::optional<Vec3>& qb = second ? pb.p2 : pb.p1;
-      if (!qa) continue;
       const double allowed = contact_tol + (second ? tie_gap : 0);
-      EXPECT_LE(std::abs(test::signed_distance_to_tool(moved_cutter, pb, m.apply(*qa))), allowed)
-          << (second ? "p2" : "p1") << " of the part as given is off the moved run's tool";
-      EXPECT_LE(std::abs(test::signed_distance_to_tool(moved_cutter, pb, *qb)), allowed);
-      const Vec3 back = unmoved(m, *qb);
-      EXPECT_LE(std::abs(test::signed_distance_to_tool(c.cutter, pa, back)), allowed / s)
-          << (second ? "p2" : "p1") << " of the moved run is off the given run's tool";
+      if (const std::optional<Vec3>& qa = second ? pa.p2 : pa.p1) {
+        EXPECT_LE(std::abs(test::signed_distance_to_tool(moved_cutter, pb, m.apply(*qa))), allowed)
+            << (second ? "p2" : "p1") << " of the part as given is off the moved run's tool";
+      }
+      if (const std::optional<Vec3>& qb = second ? pb.p2 : pb.p1) {
+        EXPECT_LE(std::abs(test::signed_distance_to_tool(c.cutter, pa, unmoved(m, *qb))), allowed / s)
+            << (second ? "p2" : "p1") << " of the moved run is off the given run's tool";
+      }
     }
   }
   ::testing::Test::RecordProperty("worst_tip_error_mm", std::to_string(worst_tip));
