@@ -58,10 +58,16 @@ if(VCRF_SANITIZE)
   # Every report is fatal (-fno-sanitize-recover), so a test that triggers one fails.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
-  # GCC 12 at -O1 with the sanitizers' instrumentation reports a false -Wmaybe-uninitialized on the copy of
-  # an Eigen vector held in a std::optional (tests/io/toolpath_io_test.cpp); the Release build keeps the
-  # warning, this build is about the sanitizers' reports.
-  target_compile_options(vcrf_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+endif()
+# The few translation units that instantiate CGAL's templates (given VCRF_UNINSTRUMENTED_OPTIONS in
+# src/CMakeLists.txt and tests/CMakeLists.txt) take most of a build's time, several times as long under
+# the sanitizers. OFF compiles them without instrumentation (CI does; docs/hostile-inputs.md says what
+# that misses): the rest of the program is checked as before, their code runs uninstrumented.
+option(VCRF_SANITIZE_CGAL_SOURCES "With VCRF_SANITIZE: instrument the CGAL-heavy translation units too" ON)
+if(VCRF_SANITIZE AND NOT VCRF_SANITIZE_CGAL_SOURCES)
+  set(VCRF_UNINSTRUMENTED_OPTIONS -fno-sanitize=all -g0)
+else()
+  set(VCRF_UNINSTRUMENTED_OPTIONS)
 endif()
 
 add_subdirectory(src)
@@ -73,4 +79,7 @@ if(VCRF_BUILD_TESTS)
 endif()
 if(VCRF_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
+endif()
+if(VCRF_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

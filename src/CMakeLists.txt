@@ -7,6 +7,7 @@ add_library(vcrf_core
   part/moved_part.cpp
   part/planner_surface.cpp
   part/part_io.cpp
+  part/part_json.cpp
   surface/part_surface.cpp
   surface/patch_surface.cpp
   surface/mesh_surface.cpp
@@ -72,6 +73,9 @@ add_library(vcrf_core
   sweep/sweep_merge.cpp
 )
 add_library(vcrf::core ALIAS vcrf_core)
+# The objects that instantiate CGAL (AABB trees, exact predicates): see VCRF_SANITIZE_CGAL_SOURCES.
+set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp sampling/shadow_index.cpp
+  verify/mesh_verifier.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
 target_include_directories(vcrf_core
   PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

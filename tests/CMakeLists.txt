@@ -59,6 +59,7 @@ set_source_files_properties(post/machine_test.cpp post/paper_run_round_trip_test
   post/apt_test.cpp PROPERTIES COMPILE_DEFINITIONS VCRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # CGAL only for the oracle of mesh_height_grid_test (an AABB-tree ray cast).
 target_link_libraries(vcrf_tests PRIVATE vcrf::core CGAL::CGAL GTest::gtest GTest::gtest_main vcrf_warnings)
+set_source_files_properties(surface/mesh_height_grid_test.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
 gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
 
 # End to end: the command line, as a user runs it.

@@ -10,13 +10,17 @@ namespace vcrf {
 namespace {
 
 Toolpath sample_path() {
+  // Built in place: copying a ToolPosition whose contacts are empty optionals makes GCC 12 at -O1 with
+  // the sanitizers' instrumentation warn (-Wmaybe-uninitialized) about the Eigen storage the optional
+  // does not hold (GCC bug 80635).
   Toolpath t;
-  ToolPosition a;
+  t.positions.resize(2);
+  ToolPosition& a = t.positions[0];
   a.kind = PositionKind::Lift;
   a.status = ContactStatus::Lift;
   a.footprint = Vec2(0, -2);
   a.tip = Vec3(0, -2, 100);
-  ToolPosition b;
+  ToolPosition& b = t.positions[1];
   b.index = 1;
   b.footprint = Vec2(0, 0);
   b.tip = Vec3(0.123456789012, 1.0 / 3.0, 81.5);
@@ -26,7 +30,6 @@ Toolpath sample_path() {
   b.p1 = Vec3(1, 2, 3);
   b.p2 = Vec3(4, 5, 6);
   b.status = ContactStatus::TwoContacts;
-  t.positions = {a, b};
   return t;
 }
 

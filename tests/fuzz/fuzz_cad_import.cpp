@@ -1,0 +1,23 @@
+// libFuzzer target: a STEP or IGES file through import_cad (OpenCASCADE's reader, then ours).
+// VCRF_FUZZ_CAD_EXTENSION (".step" or ".igs") names the temporary file. OCCT itself is not
+// instrumented; an accepted part must have faces that evaluate to finite points.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_check.h"
+#include "fuzz_input_file.h"
+#include "vcrf/cad_import.h"
+#include "vcrf/error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static vcrf::fuzz::InputFile file(VCRF_FUZZ_CAD_EXTENSION);
+  try {
+    const vcrf::Part part = vcrf::import_cad(file.write(data, size));
+    for (const vcrf::PartFace& face : part.faces()) {
+      const vcrf::Vec2 mid = 0.5 * (face.surface->param_lo() + face.surface->param_hi());
+      vcrf::fuzz::require(vcrf::fuzz::finite(face.surface->point(mid)), "finite point");
+    }
+  } catch (const vcrf::InputError&) {
+  }
+  return 0;
+}
