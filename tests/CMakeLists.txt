@@ -51,12 +51,13 @@ add_executable(vcrf_tests
   part/faces_plan_test.cpp
   hostile/mesh_file_checks_test.cpp
   hostile/hostile_input_test.cpp
-  hostile/interrupted_write_test.cpp)
+  hostile/interrupted_write_test.cpp
+  hostile/fuzz_findings_test.cpp)
 target_include_directories(vcrf_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 # Only the tests that read files of the repository see its path (the other objects stay the same in
 # every checkout, so a compiler cache shares them).
 set_source_files_properties(post/machine_test.cpp post/paper_run_round_trip_test.cpp post/gcode_test.cpp
-  post/apt_test.cpp PROPERTIES COMPILE_DEFINITIONS VCRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  post/apt_test.cpp hostile/fuzz_findings_test.cpp PROPERTIES COMPILE_DEFINITIONS VCRF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # CGAL only for the oracle of mesh_height_grid_test (an AABB-tree ray cast).
 target_link_libraries(vcrf_tests PRIVATE vcrf::core CGAL::CGAL GTest::gtest GTest::gtest_main vcrf_warnings)
 set_source_files_properties(surface/mesh_height_grid_test.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")

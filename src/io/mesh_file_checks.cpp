@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -28,6 +29,23 @@ bool parse_number(const std::string& token, double& out) {
 bool parse_count(const std::string& token, long long& out) {
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), out);
   return ec == std::errc() && ptr == token.data() + token.size();
+}
+
+/// A byte of a text line that assimp's text readers and ours would split differently: a control
+/// character other than tab and carriage return (NUL ends assimp's line, a vertical tab or form feed
+/// separates numbers for us and not for it). Returns its position, or npos.
+std::size_t control_character(const std::string& line) {
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const auto c = static_cast<unsigned char>(line[k]);
+    if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) return k;
+  }
+  return std::string::npos;
+}
+
+std::string control_character_message(const std::string& line, std::size_t at, const std::string& where) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(line[at])));
+  return where + " holds the control character " + hex + ": not a text file";
 }
 
 std::vector<std::string> tokens_of(const std::string& line) {
@@ -93,8 +111,12 @@ class PlyChecker {
            " bytes of data, at least " + std::to_string(static_cast<unsigned long long>(std::min<long double>(least, 1e19L))) +
            " needed)");
     for (const PlyElement& e : elements_)
-      for (unsigned long long k = 0; k < e.count; ++k)
+      for (unsigned long long k = 0; k < e.count; ++k) {
+        if (format_ == PlyFormat::Ascii) next_line(e, k);
         for (const PlyProperty& p : e.properties) read_property(e, k, p);
+        if (format_ == PlyFormat::Ascii && next_token_ < line_tokens_.size())
+          fail(e.name + " " + std::to_string(k) + ": more values on its line than its properties declare");
+      }
   }
 
  private:
@@ -105,6 +127,8 @@ class PlyChecker {
     if (!std::getline(in_, line) || lower(line.substr(0, 3)) != "ply") fail("not a PLY file (no 'ply' line)");
     bool have_format = false;
     while (std::getline(in_, line)) {
+      if (const auto at = control_character(line); at != std::string::npos)
+        fail(control_character_message(line, at, "the PLY header"));
       const auto t = tokens_of(line);
       if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
       if (t[0] == "end_header") {
@@ -153,12 +177,25 @@ class PlyChecker {
          std::to_string(e.count) + " the header declares");
   }
 
-  /// The next value as a number (ASCII token or binary scalar of `size` bytes).
+  /// ASCII: element `k` of `e` is the next line that is not blank (assimp reads one element a line).
+  void next_line(const PlyElement& e, unsigned long long k) {
+    std::string line;
+    do {
+      if (!std::getline(in_, line)) truncated(e, k);
+      if (const auto at = control_character(line); at != std::string::npos)
+        fail(control_character_message(line, at, e.name + " " + std::to_string(k)));
+      line_tokens_ = tokens_of(line);
+    } while (line_tokens_.empty());
+    next_token_ = 0;
+  }
+
+  /// The next value as a number (ASCII token of the element's line or binary scalar of `size` bytes).
   double next_value(const PlyElement& e, unsigned long long k, int size, bool is_signed, bool is_float) {
     if (format_ == PlyFormat::Ascii) {
-      std::string token;
+      if (next_token_ >= line_tokens_.size())
+        fail(e.name + " " + std::to_string(k) + ": fewer values on its line than its properties declare");
+      const std::string& token = line_tokens_[next_token_++];
       double x = 0;
-      if (!(in_ >> token)) truncated(e, k);
       if (!parse_number(token, x)) fail(e.name + " " + std::to_string(k) + ": '" + token + "' is not a number");
       return x;
     }
@@ -189,6 +226,8 @@ class PlyChecker {
     const double n = next_value(e, k, p.count_size, p.count_signed, false);
     if (!(n >= 0) || n != static_cast<double>(static_cast<long long>(n)))
       fail(e.name + " " + std::to_string(k) + ": list length " + std::to_string(n) + " is not a count");
+    // assimp takes a face of no vertices for a polygon, and its triangulation then aborts the process.
+    if (p.vertex_indices && n == 0) fail("face " + std::to_string(k) + " has no vertices");
     const unsigned long long nv = vertex_count();
     for (long long i = 0; i < static_cast<long long>(n); ++i) {
       const double v = next_value(e, k, p.size, p.is_signed, p.is_float);
@@ -207,14 +246,20 @@ class PlyChecker {
   PlyFormat format_ = PlyFormat::Ascii;
   std::vector<PlyElement> elements_;
   std::uintmax_t header_bytes_ = 0;
+  std::vector<std::string> line_tokens_;  ///< ASCII: the current element's line
+  std::size_t next_token_ = 0;
 };
 
 // ---- OFF ------------------------------------------------------------------------------------------
 
 /// The next line with something on it, comments ('#' to the end of the line) removed.
-bool next_data_line(std::istream& in, std::vector<std::string>& tokens) {
+/// @throw InputError (via `fail`) for a line with a control character.
+template <class Fail>
+bool next_data_line(std::istream& in, std::vector<std::string>& tokens, const Fail& fail) {
   std::string line;
   while (std::getline(in, line)) {
+    if (const auto at = control_character(line); at != std::string::npos)
+      fail(control_character_message(line, at, "a line"));
     if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
     tokens = tokens_of(line);
     if (!tokens.empty()) return true;
@@ -228,10 +273,10 @@ void check_off(const std::filesystem::path& file) {
   if (!in) return;  // the importer reports an unreadable file
   const auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
   std::vector<std::string> t;
-  if (!next_data_line(in, t)) fail("an OFF file without a header");
+  if (!next_data_line(in, t, fail)) fail("an OFF file without a header");
   if (t[0].size() >= 3 && t[0].substr(t[0].size() - 3) == "OFF") {
     t.erase(t.begin());
-    if (t.empty() && !next_data_line(in, t)) fail("an OFF file without vertex and face counts");
+    if (t.empty() && !next_data_line(in, t, fail)) fail("an OFF file without vertex and face counts");
   }
   long long nv = -1, nf = -1;
   if (t.size() < 2 || !parse_count(t[0], nv) || !parse_count(t[1], nf) || nv < 0 || nf < 0)
@@ -242,14 +287,14 @@ void check_off(const std::filesystem::path& file) {
     fail("the OFF header claims " + std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces, more than the " +
          std::to_string(std::filesystem::file_size(file)) + "-byte file can hold");
   for (long long v = 0; v < nv; ++v) {
-    if (!next_data_line(in, t))
+    if (!next_data_line(in, t, fail))
       fail("truncated: " + std::to_string(v) + " of the " + std::to_string(nv) + " vertices the header claims");
     double x = 0;
     if (t.size() < 3 || !parse_number(t[0], x) || !parse_number(t[1], x) || !parse_number(t[2], x))
       fail("vertex " + std::to_string(v) + " is not three numbers");
   }
   for (long long f = 0; f < nf; ++f) {
-    if (!next_data_line(in, t))
+    if (!next_data_line(in, t, fail))
       fail("truncated: " + std::to_string(f) + " of the " + std::to_string(nf) + " faces the header claims");
     long long n = 0;
     if (!parse_count(t[0], n) || n < 1 || static_cast<long long>(t.size()) < n + 1)
