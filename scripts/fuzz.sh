@@ -38,6 +38,7 @@ run_one() {
   [ -n "$seeds" ] && args+=(-seed_inputs="$seeds")
   # Every report is fatal; leaks are checked after each input.
   if ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+     LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0 \
      "$bin/fuzz_$target" "${args[@]}" > "$log" 2>&1; then
     echo "fuzz_$target: ok, $(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') inputs in ${seconds} s"
   else

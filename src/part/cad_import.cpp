@@ -19,6 +19,9 @@
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <IGESControl_Reader.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
+#include <XSControl_WorkSession.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
@@ -137,11 +140,34 @@ std::string unit_note(std::string unit_name) {
   return "unit: " + unit_name + (mm ? "" : " (converted to mm)");
 }
 
+/// Refuses a file in which OCCT's reader failed on entities (a reference to an entity of the wrong type,
+/// a parameter it could not read): such an entity keeps a null field that OCCT's transfer later
+/// dereferences (fuzz_cad_step: a VERTEX_POINT naming a misspelt CARTESIAN_POINT crashed inside
+/// StepToGeom::MakeCartesianPoint). Warnings, unknown entity types included, are left to the transfer.
+void refuse_failed_entities(XSControl_Reader& reader, const std::string& name, const char* format) {
+  const Interface_CheckIterator checks = reader.WS()->ModelCheckList(Standard_False);  // the load's checks
+  if (checks.IsEmpty(Standard_True)) return;
+  int failed = 0;
+  std::string first;
+  for (checks.Start(); checks.More(); checks.Next()) {
+    const Handle(Interface_Check)& check = checks.Value();
+    if (check.IsNull() || !check->HasFailed()) continue;
+    ++failed;
+    if (first.empty())
+      first = "entity " + std::to_string(checks.Number()) + ": " +
+              (check->NbFails() > 0 ? std::string(check->CFail(1)) : std::string("failed"));
+  }
+  if (failed > 0)
+    throw InputError(name + ": a corrupt " + format + " file: " + std::to_string(failed) +
+                     " entit" + (failed == 1 ? "y" : "ies") + " could not be read (" + first + ")");
+}
+
 ReadShape read_step(const std::string& name, const CollectedOcctMessages& messages) {
   STEPControl_Reader reader;
   read_in_millimetres();
   const IFSelect_ReturnStatus status = reader.ReadFile(name.c_str());
   if (status != IFSelect_RetDone) throw InputError(name + ": not a readable STEP file" + messages.quoted());
+  refuse_failed_entities(reader, name, "STEP");
   TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
   reader.FileUnits(lengths, angles, solid_angles);
   std::string unit;
@@ -179,6 +205,7 @@ ReadShape read_iges(const std::string& name, const CollectedOcctMessages& messag
   const Handle(IGESData_IGESModel) model = reader.IGESModel();
   if (model.IsNull() || model->NbEntities() == 0)
     throw InputError(name + ": not a readable IGES file (no IGES entities in it)" + messages.quoted());
+  refuse_failed_entities(reader, name, "IGES");
   const IGESData_GlobalSection& global = model->GlobalSection();
   const std::string unit = iges_unit_name(global.UnitFlag(), global.UnitName());
   reader.TransferRoots();
