@@ -12,7 +12,7 @@ if [ "${1:-}" = "--sanitize" ] || [ "${1:-}" = "--sanitize-all" ]; then
   [ "$1" = "--sanitize-all" ] && cgal=ON
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DVCRF_SANITIZE=ON -DVCRF_SANITIZE_CGAL_SOURCES=$cgal \
-    -DVCRF_BUILD_FUZZERS=ON -DVCRF_BUILD_BENCHMARKS=OFF
+    -DVCRF_BUILD_FUZZERS=ON -DVCRF_BUILD_BENCHMARKS=OFF -DVCRF_WARNINGS_AS_ERRORS=OFF
   cmake --build build-asan -j2 --target vcrf vcrf_tests vcrf_cad_import_tests \
     fuzz_surface_json fuzz_toolpath fuzz_machine fuzz_sweep_grid fuzz_mesh_ply fuzz_mesh_off fuzz_mesh_stl \
     fuzz_mesh_obj fuzz_cad_step fuzz_cad_iges

@@ -81,6 +81,17 @@ TEST(FuzzFinding, PlyWithAVerticalTabBetweenNumbersIsRefused) {
   EXPECT_NE(msg.find("vertex 0 holds the control character 0x0b"), std::string::npos) << msg;
 }
 
+TEST(FuzzFinding, StepEntityNamingAMisspeltEntityIsRefusedBeforeOcctDereferencesIt) {
+  // "#25 = CARTESIAN_POIKT(...)" named by a VERTEX_POINT: OCCT kept a null point and crashed (SEGV in
+  // StepGeom_CartesianPoint::NbCoordinates) transferring the face.
+  try {
+    (void)import_cad(kRegressions / "cad_step/vertex-names-misspelt-point-occt-segv.step");
+    FAIL() << "imported";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a corrupt STEP file"), std::string::npos) << e.what();
+  }
+}
+
 /// Feeds `file` to the reader the fuzz target `target` exercises.
 void read_as(const std::string& target, const std::filesystem::path& file) {
   if (target == "surface_json") (void)part_from_json(contents(file), file.string());
