@@ -197,7 +197,38 @@ std::string iges_unit_name(int flag, const Handle(TCollection_HAsciiString)& nam
   }
 }
 
+/// IGES is a fixed format (IGES 5.3, section 2.1): lines of 80 columns, the section letter (S, G, D, P,
+/// T) in column 73, the sections in that order. OCCT's IGES parser (igesread, in C) trusts the layout:
+/// a file with short, shifted or NUL-holding lines crashed it (fuzz_cad_iges: SEGV in iges_newparam),
+/// so the layout is checked first. Trailing blanks may be missing (up to column 73 must be there).
+void check_iges_layout(const std::string& name) {
+  std::ifstream in(name, std::ios::binary);
+  if (!in) return;  // the reader reports an unreadable file
+  static const std::string kSections = "SGDPT";
+  std::size_t section = 0;
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = name + ": not a readable IGES file: line " + std::to_string(number);
+    for (const char c : line)
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
+        throw InputError(where + " holds a control character: not an IGES file in fixed (80-column) format");
+    if (line.size() < 73 || line.size() > 80)
+      throw InputError(where + " has " + std::to_string(line.size()) +
+                       " columns: IGES lines have 80, the section letter in column 73");
+    const std::size_t s = kSections.find(line[72]);
+    if (s == std::string::npos)
+      throw InputError(where + ": column 73 is '" + std::string(1, line[72]) +
+                       "', not a section letter (S, G, D, P or T; compressed and binary IGES are not read)");
+    if (s < section) throw InputError(where + ": section " + std::string(1, line[72]) + " after section " +
+                                      std::string(1, kSections[section]));
+    section = s;
+  }
+}
+
 ReadShape read_iges(const std::string& name, const CollectedOcctMessages& messages) {
+  check_iges_layout(name);
   IGESControl_Reader reader;
   read_in_millimetres();
   const IFSelect_ReturnStatus status = reader.ReadFile(name.c_str());

@@ -92,6 +92,16 @@ TEST(FuzzFinding, StepEntityNamingAMisspeltEntityIsRefusedBeforeOcctDereferences
   }
 }
 
+TEST(FuzzFinding, IgesWithShiftedLinesIsRefusedBeforeOcctsParserReadsIt) {
+  // Lines cut short, a NUL in the global section: OCCT's igesread crashed (SEGV in iges_newparam).
+  try {
+    (void)import_cad(kRegressions / "cad_iges/shifted-lines-occt-parser-segv.igs");
+    FAIL() << "imported";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a readable IGES file: line 3 has 57 columns"), std::string::npos) << e.what();
+  }
+}
+
 /// Feeds `file` to the reader the fuzz target `target` exercises.
 void read_as(const std::string& target, const std::filesystem::path& file) {
   if (target == "surface_json") (void)part_from_json(contents(file), file.string());
