@@ -115,7 +115,8 @@ class PlyChecker {
         if (format_ == PlyFormat::Ascii) next_line(e, k);
         for (const PlyProperty& p : e.properties) read_property(e, k, p);
         if (format_ == PlyFormat::Ascii && next_token_ < line_tokens_.size())
-          fail(e.name + " " + std::to_string(k) + ": more values on its line than its properties declare");
+          fail(e.name + " " + std::to_string(k) +
+               ": its line holds more values than its properties declare (an element missing, or the file truncated?)");
       }
   }
 
@@ -193,7 +194,7 @@ class PlyChecker {
   double next_value(const PlyElement& e, unsigned long long k, int size, bool is_signed, bool is_float) {
     if (format_ == PlyFormat::Ascii) {
       if (next_token_ >= line_tokens_.size())
-        fail(e.name + " " + std::to_string(k) + ": fewer values on its line than its properties declare");
+        fail(e.name + " " + std::to_string(k) + ": its line ends before its last property (truncated?)");
       const std::string& token = line_tokens_[next_token_++];
       double x = 0;
       if (!parse_number(token, x)) fail(e.name + " " + std::to_string(k) + ": '" + token + "' is not a number");

@@ -64,7 +64,7 @@ TEST(FuzzFinding, PlyElementReadAcrossLinesIsRefused) {
   // time (the first vertex "0 0", the second "0 40", the face "40 0 0 9 ...") and aborted.
   const std::string msg = mesh_refusal(
       kRegressions / "mesh_ply/face-without-vertices-assimp-triangulate-abort.ply");
-  EXPECT_NE(msg.find("vertex 0: more values on its line than its properties declare"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("vertex 0: its line holds more values than its properties declare"), std::string::npos) << msg;
 }
 
 TEST(FuzzFinding, OffWithANulByteIsRefusedAsNotText) {
