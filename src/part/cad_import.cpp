@@ -19,6 +19,9 @@
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <IGESControl_Reader.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
+#include <XSControl_WorkSession.hxx>
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
@@ -137,11 +140,34 @@ std::string unit_note(std::string unit_name) {
   return "unit: " + unit_name + (mm ? "" : " (converted to mm)");
 }
 
+/// Refuses a file in which OCCT's reader failed on entities (a reference to an entity of the wrong type,
+/// a parameter it could not read): such an entity keeps a null field that OCCT's transfer later
+/// dereferences (fuzz_cad_step: a VERTEX_POINT naming a misspelt CARTESIAN_POINT crashed inside
+/// StepToGeom::MakeCartesianPoint). Warnings, unknown entity types included, are left to the transfer.
+void refuse_failed_entities(XSControl_Reader& reader, const std::string& name, const char* format) {
+  const Interface_CheckIterator checks = reader.WS()->ModelCheckList(Standard_False);  // the load's checks
+  if (checks.IsEmpty(Standard_True)) return;
+  int failed = 0;
+  std::string first;
+  for (checks.Start(); checks.More(); checks.Next()) {
+    const Handle(Interface_Check)& check = checks.Value();
+    if (check.IsNull() || !check->HasFailed()) continue;
+    ++failed;
+    if (first.empty())
+      first = "entity " + std::to_string(checks.Number()) + ": " +
+              (check->NbFails() > 0 ? std::string(check->CFail(1)) : std::string("failed"));
+  }
+  if (failed > 0)
+    throw InputError(name + ": a corrupt " + format + " file: " + std::to_string(failed) +
+                     " entit" + (failed == 1 ? "y" : "ies") + " could not be read (" + first + ")");
+}
+
 ReadShape read_step(const std::string& name, const CollectedOcctMessages& messages) {
   STEPControl_Reader reader;
   read_in_millimetres();
   const IFSelect_ReturnStatus status = reader.ReadFile(name.c_str());
   if (status != IFSelect_RetDone) throw InputError(name + ": not a readable STEP file" + messages.quoted());
+  refuse_failed_entities(reader, name, "STEP");
   TColStd_SequenceOfAsciiString lengths, angles, solid_angles;
   reader.FileUnits(lengths, angles, solid_angles);
   std::string unit;
@@ -171,7 +197,38 @@ std::string iges_unit_name(int flag, const Handle(TCollection_HAsciiString)& nam
   }
 }
 
+/// IGES is a fixed format (IGES 5.3, section 2.1): lines of 80 columns, the section letter (S, G, D, P,
+/// T) in column 73, the sections in that order. OCCT's IGES parser (igesread, in C) trusts the layout:
+/// a file with short, shifted or NUL-holding lines crashed it (fuzz_cad_iges: SEGV in iges_newparam),
+/// so the layout is checked first. Trailing blanks may be missing (up to column 73 must be there).
+void check_iges_layout(const std::string& name) {
+  std::ifstream in(name, std::ios::binary);
+  if (!in) return;  // the reader reports an unreadable file
+  static const std::string kSections = "SGDPT";
+  std::size_t section = 0;
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = name + ": not a readable IGES file: line " + std::to_string(number);
+    for (const char c : line)
+      if (static_cast<unsigned char>(c) < 0x20 && c != '\t')
+        throw InputError(where + " holds a control character: not an IGES file in fixed (80-column) format");
+    if (line.size() < 73 || line.size() > 80)
+      throw InputError(where + " has " + std::to_string(line.size()) +
+                       " columns: IGES lines have 80, the section letter in column 73");
+    const std::size_t s = kSections.find(line[72]);
+    if (s == std::string::npos)
+      throw InputError(where + ": column 73 is '" + std::string(1, line[72]) +
+                       "', not a section letter (S, G, D, P or T; compressed and binary IGES are not read)");
+    if (s < section) throw InputError(where + ": section " + std::string(1, line[72]) + " after section " +
+                                      std::string(1, kSections[section]));
+    section = s;
+  }
+}
+
 ReadShape read_iges(const std::string& name, const CollectedOcctMessages& messages) {
+  check_iges_layout(name);
   IGESControl_Reader reader;
   read_in_millimetres();
   const IFSelect_ReturnStatus status = reader.ReadFile(name.c_str());
@@ -179,6 +236,7 @@ ReadShape read_iges(const std::string& name, const CollectedOcctMessages& messag
   const Handle(IGESData_IGESModel) model = reader.IGESModel();
   if (model.IsNull() || model->NbEntities() == 0)
     throw InputError(name + ": not a readable IGES file (no IGES entities in it)" + messages.quoted());
+  refuse_failed_entities(reader, name, "IGES");
   const IGESData_GlobalSection& global = model->GlobalSection();
   const std::string unit = iges_unit_name(global.UnitFlag(), global.UnitName());
   reader.TransferRoots();
