@@ -39,6 +39,11 @@ std::vector<Workload> bench_workloads(bool quick) {
                      make_footprint(paper_footprint()), true, 1});
     }
   }
+  if (!quick) {
+    // 2 * 150^2 = 45,000 triangles, timed on one thread beside its cold starts and drop-only.
+    out.push_back({"mesh-45k", "convex surface as a mesh of 45,000 triangles, 760 positions", mesh("convex", 150),
+                   torus, make_footprint(paper_footprint()), false, 1});
+  }
   const int cells = quick ? 100 : 708;  // 2 * 708^2 = 1,002,528 triangles
   out.push_back({quick ? "mesh-20k" : "mesh-1m",
                  "convex surface as a mesh of " + std::to_string(2 * cells * cells) + " triangles, 760 positions",

@@ -23,8 +23,8 @@ struct Workload {
   int threads_measured = 1; ///< thread count of the headline time (more threads are measured too)
 };
 
-/// Every workload, in the order the bench runs them: the paper's three surfaces x both cutters, a mesh
-/// of the convex surface with 1,002,528 triangles, and a 100,000-position footprint. `quick` shrinks the
+/// Every workload, in the order the bench runs them: the paper's three surfaces x both cutters, meshes
+/// of the convex surface with 45,000 and 1,002,528 triangles, and a 100,000-position footprint. `quick` shrinks the
 /// mesh and the dense footprint (for smoke tests), not the paper runs.
 [[nodiscard]] std::vector<Workload> bench_workloads(bool quick);
 

@@ -28,8 +28,11 @@ on --threads threads with the speed-up), samples examined and closed-form evalua
 the accuracy reached against a much finer reference (max drop and tilt error). On the paper's runs it
 also runs the paper-faithful full-grid strategy in the same process and prints the ratio of its time
 per position to the default's. Times are medians of --repeats runs (the machine is shared and noisy).
-Workloads: paper-{convex,concave,saddle}-{torus,bullnose}, mesh-1m, dense-100k (--quick: mesh-20k,
-dense-2k). --scaling runs the series of docs/performance.md instead (mesh size, footprint size,
+On the workloads timed on one thread it also runs, interleaved in the same process, cold starts
+(PlanOptions::warm_starts off: every position from its own samples) and drop-only (the first contact
+only, the tool vertical: what a 3-axis drop cutter computes), with their ratios to the default.
+Workloads: paper-{convex,concave,saddle}-{torus,bullnose}, mesh-45k, mesh-1m, dense-100k (--quick:
+mesh-20k, dense-2k). --scaling runs the series of docs/performance.md instead (mesh size, footprint size,
 accuracy asked).)";
 
 using Clock = std::chrono::steady_clock;
@@ -89,6 +92,24 @@ double time_per_position(int repeats, size_t positions, Plan plan) {
   return median(t);
 }
 
+double samples_per_position(const std::vector<PositionReport>& reports) {
+  double n = 0;
+  for (const PositionReport& r : reports) n += r.drop_samples + r.circular_samples;
+  return n / static_cast<double>(reports.size());
+}
+
+double evaluations_per_position(const std::vector<PositionReport>& reports) {
+  double n = 0;
+  for (const PositionReport& r : reports) n += r.evaluations;
+  return n / static_cast<double>(reports.size());
+}
+
+Toolpath positions_of(const std::vector<PositionReport>& reports) {
+  Toolpath path;
+  for (const PositionReport& r : reports) path.positions.push_back(r.position);
+  return path;
+}
+
 struct BenchSettings {
   int repeats = 3;
   int threads = 0;
@@ -135,10 +156,39 @@ nlohmann::json run_workload(const Workload& w, const BenchSettings& s) {
     j["speedup_1_to_threads"] = t1 / tn;
     j["identical_for_1_and_threads"] = toolpath_to_csv(one) == toolpath_to_csv(many);
   }
-  double samples = 0, evaluations = 0;
-  for (const PositionReport& r : reports) samples += r.drop_samples + r.circular_samples, evaluations += r.evaluations;
-  j["samples_per_position"] = samples / static_cast<double>(n);
-  j["evaluations_per_position"] = evaluations / static_cast<double>(n);
+  j["samples_per_position"] = samples_per_position(reports);
+  j["evaluations_per_position"] = evaluations_per_position(reports);
+  if (!big) {
+    // The same footprint, one thread, interleaved run by run: the default (warm starts), cold starts
+    // (every position from its own samples) and drop-only (the first contact only, as a 3-axis drop
+    // cutter). Ratios are taken within each round, then their median.
+    PlanOptions cold_opt = s.options, drop_opt = s.options;
+    cold_opt.warm_starts = false;
+    drop_opt.drop_only = true;
+    const Planner cold(*surface, w.cutter, cold_opt), drops(*surface, w.cutter, drop_opt);
+    std::vector<PositionReport> warm_reports, cold_reports, drop_reports;
+    std::vector<double> t_warm, t_cold, t_drop, cold_ratio, drop_ratio;
+    for (int r = 0; r < s.repeats; ++r) {
+      t_warm.push_back(time_per_position(1, n, [&] { warm_reports = planner.plan_reports(w.footprint, {1, {}}); }));
+      t_cold.push_back(time_per_position(1, n, [&] { cold_reports = cold.plan_reports(w.footprint, {1, {}}); }));
+      t_drop.push_back(time_per_position(1, n, [&] { drop_reports = drops.plan_reports(w.footprint, {1, {}}); }));
+      cold_ratio.push_back(t_cold.back() / t_warm.back());
+      drop_ratio.push_back(t_warm.back() / t_drop.back());
+    }
+    const Accuracy warm_vs_cold = compare(positions_of(warm_reports), positions_of(cold_reports));
+    j["cold_starts"] = {{"seconds_per_position", median(t_cold)},
+                        {"warm_seconds_per_position_same_rounds", median(t_warm)},
+                        {"ratio_cold_to_warm", median(cold_ratio)},
+                        {"samples_per_position", samples_per_position(cold_reports)},
+                        {"evaluations_per_position", evaluations_per_position(cold_reports)},
+                        {"max_drop_difference_mm", warm_vs_cold.drop},
+                        {"max_tilt_difference_deg", warm_vs_cold.tilt},
+                        {"status_differs", warm_vs_cold.status_differs}};
+    j["drop_only"] = {{"seconds_per_position", median(t_drop)},
+                      {"ratio_full_to_drop_only", median(drop_ratio)},
+                      {"samples_per_position", samples_per_position(drop_reports)},
+                      {"evaluations_per_position", evaluations_per_position(drop_reports)}};
+  }
   int two = 0;
   for (const ToolPosition& p : many.positions) two += p.status == ContactStatus::TwoContacts;
   j["two_contacts"] = two;
@@ -186,9 +236,10 @@ nlohmann::json run_workload(const Workload& w, const BenchSettings& s) {
 }
 
 void print_header() {
-  std::printf("%-22s %7s %9s %9s %5s %6s %8s %8s %9s %9s | %9s %9s %9s %7s %7s\n", "workload", "pos", "ms/pos 1t",
-              "ms/pos Nt", "thr", "x1->N", "samples", "evals", "drop err", "tilt err", "grid ms", "grid drop",
-              "grid tilt", "ratio", "peak MB");
+  std::printf("%-22s %7s %9s %9s %5s %6s %8s %8s %9s %9s | %9s %9s %9s %7s | %9s %8s %8s | %8s %8s | %7s\n",
+              "workload", "pos", "ms/pos 1t", "ms/pos Nt", "thr", "x1->N", "samples", "evals", "drop err", "tilt err",
+              "grid ms", "grid drop", "grid tilt", "ratio", "cold ms", "cold/wrm", "cold evl", "drop us", "full/drp",
+              "peak MB");
 }
 
 /// One column of a row: `key` of `o` times `scale` in `format`, right-aligned in `width`; "-" where the
@@ -216,7 +267,12 @@ void print_row(const nlohmann::json& j) {
   row += cell(j, "samples_per_position", 1, 8, "%.0f") + cell(j, "evaluations_per_position", 1, 8, "%.0f");
   row += cell(j, "max_drop_error_mm", 1, 9, "%.2e") + cell(j, "max_tilt_error_deg", 1, 9, "%.2e") + " |";
   row += cell(b, "seconds_per_position", 1e3, 9, "%.3f") + cell(b, "max_drop_error_mm", 1, 9, "%.2e");
-  row += cell(b, "max_tilt_error_deg", 1, 9, "%.2e") + cell(b, "ratio", 1, 7, "%.1f");
+  row += cell(b, "max_tilt_error_deg", 1, 9, "%.2e") + cell(b, "ratio", 1, 7, "%.1f") + " |";
+  const nlohmann::json& c = j.contains("cold_starts") ? j["cold_starts"] : none;
+  const nlohmann::json& d = j.contains("drop_only") ? j["drop_only"] : none;
+  row += cell(c, "seconds_per_position", 1e3, 9, "%.4f") + cell(c, "ratio_cold_to_warm", 1, 8, "%.2f");
+  row += cell(c, "evaluations_per_position", 1, 8, "%.0f") + " |";
+  row += cell(d, "seconds_per_position", 1e6, 8, "%.1f") + cell(d, "ratio_full_to_drop_only", 1, 8, "%.1f") + " |";
   row += cell(j, "peak_rss_mb", 1, 7, "%.0f");
   std::printf("%s\n", row.c_str());
   std::fflush(stdout);

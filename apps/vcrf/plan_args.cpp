@@ -140,6 +140,10 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
        "scheme: every point of a fixed grid under the shadow, nothing refined; the bench's baseline)")
       ("full-grid-spacing", decimal_value(&opt.full_grid_spacing_mm),
        "full-grid only: grid spacing on the surface, mm (0: fine enough for --drop-tolerance)")
+      ("drop-only", po::bool_switch(&opt.drop_only), "the first contact only: the tool dropped vertically and left "
+       "vertical, no tilt searched (a 3-axis drop cutter, for comparisons with one such as OpenCAMLib; docs/performance.md)")
+      ("cold-starts", po::bool_switch(&a.cold_starts), "plan every position from its own samples, without starting "
+       "from the previous position's contacts along a pass (slower; the same toolpath to within the tolerances)")
       ("threads", po::value(&a.threads)->default_value(a.threads),
        "worker threads (0: one per CPU this process may run on, e.g. under taskset); the toolpath is identical for any count");
 }
@@ -148,6 +152,7 @@ std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanA
                                               const Box3& part_bounds) {
   FootprintSpec& fp = a.footprint;
   a.options.sense = sense_from_string(a.sense);
+  a.options.warm_starts = !a.cold_starts;
   if (a.strategy == "refined") a.options.strategy = PlanStrategy::Refined;
   else if (a.strategy == "full-grid") a.options.strategy = PlanStrategy::FullGrid;
   else throw InputError("unknown --strategy '" + a.strategy + "' (known: refined, full-grid)");

@@ -20,6 +20,7 @@ struct PlanArgs {
   std::string strategy = "refined";
   std::string mesh_model = "exact";
   int threads = 0;  ///< 0: one per CPU this process may run on
+  bool cold_starts = false;  ///< --cold-starts: no warm starts along a pass (PlanOptions::warm_starts off)
   // The motion layer (vcrf plan without --positions-only).
   MotionOptions motion;
   std::string boundary;       ///< "x,y;x,y;..." or empty

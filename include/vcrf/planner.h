@@ -47,14 +47,26 @@ struct PlanOptions {
   /// The tool's body, shank and holder: a cut pose that would put a sample of the part deeper than
   /// drop_tolerance_mm inside one of them gets status BodyCollision (docs/cutters.md, "The tool body").
   ToolBody body;
+  /// The first contact only: the tool dropped vertically onto the part and left vertical, no tilt
+  /// searched at all (status SingleContact, or FlatContact on a bull-nose's flat bottom). What a 3-axis
+  /// drop cutter computes, for comparisons with one on the same part (docs/performance.md, "Drop only").
+  bool drop_only = false;
+  /// Positions of one pass are planned in order, each search starting first from the previous
+  /// position's contacts (P, and Q in each sense); the other starts are searched only where their
+  /// samples leave room for a better contact than those (docs/method.md, "Warm starts along a pass").
+  /// Off: every position from its samples alone (the cold start; the same answers to within the
+  /// tolerances).
+  bool warm_starts = true;
 };
 
 /// One cut position and how it was reached.
 struct PositionReport {
   ToolPosition position;
   int drop_samples = 0;          ///< samples that fired vertical rays
-  int circular_samples = 0;      ///< samples that fired circular rays
-  int evaluations = 0;           ///< closed-form evaluations spent refining
+  int circular_samples = 0;      ///< samples that fired circular rays (once for both senses)
+  /// Every other ray fired: the searches' evaluations, the polar grid about P, the polishing on a
+  /// mesh's elements, the final touch on an exact surface.
+  int evaluations = 0;
   double limit_positive_deg = 0; ///< tilt limit set by P itself, each sense (inf if none)
   double limit_negative_deg = 0;
   double curvature_limit_positive_deg = 0;  ///< the part of it from the curvature at P (inf if not smooth there)
@@ -76,8 +88,9 @@ class Planner {
   /// Plans one position at footprint point `xy`.
   [[nodiscard]] PositionReport plan_position(const Vec2& xy, PositionKind kind = PositionKind::Cut) const;
 
-  /// Plans every footprint point, each on its own (so in any order, on any number of threads, with the
-  /// same result). @throw InputError if the footprint is empty or entirely off the surface.
+  /// Plans every footprint point: the points of one pass (a run of consecutive points with the same
+  /// pass number) in their order, one pass after another or several at once, on any number of threads
+  /// with the same result. @throw InputError if the footprint is empty or entirely off the surface.
   [[nodiscard]] Toolpath plan(const std::vector<FootprintPoint>& footprint, const PlanExecution& run = {}) const;
 
   /// As plan(), with how each position was reached (the bench counts samples and evaluations).

@@ -46,6 +46,7 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
   // gathered with a margin for the shift, and again with a wider one if the shift turns out larger.
   const double tool_reach = cutter.ro + cutter.ri, axis_xy = frame.axis.head<2>().norm();
   double margin = kShiftMargin;
+  int spent = 0;  // rays fired by earlier attempts
   for (int attempt = 0; attempt < kReachAttempts; ++attempt) {
     exact.index.samples_within(frame.centre.head<2>(), tool_reach + margin, scratch.ids);
     scratch.cost.resize(scratch.ids.size());
@@ -56,7 +57,7 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
         discrete_local_minima(scratch.ids, scratch.cost, exact.neighbours, scratch.by_sample, kStarts);
     if (starts.empty()) return std::nullopt;
     AxialTouch out;
-    out.evaluations = static_cast<int>(scratch.ids.size());
+    out.evaluations = spent + static_cast<int>(scratch.ids.size());
     const PointCost cost = [&](const Vec3& s) {
       ++out.evaluations;
       return -frame.touch(cutter, s);
@@ -82,14 +83,18 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
     const double needed = std::abs(out.shift) * axis_xy;
     if (needed <= margin) return out;
     margin = needed + kShiftMargin;
+    spent = out.evaluations;
   }
   return std::nullopt;  // unreachable in practice: each attempt covers the shift the last one found
 }
 
 SurfacePoint closest_along_axis(const PartSurface& exact, const Cutter& cutter, const ToolPosition& pos,
-                                const SurfacePoint& near, double stop_mm) {
+                                const SurfacePoint& near, double stop_mm, int& evaluations) {
   const ToolFrame frame(cutter, pos);
-  const PointCost cost = [&](const Vec3& s) { return -frame.touch(cutter, s); };
+  const PointCost cost = [&](const Vec3& s) {
+    ++evaluations;
+    return -frame.touch(cutter, s);
+  };
   SurfacePoint start = near;
   start.p = exact.point(near.face, near.param);
   return exact.polish(start, cost, stop_mm);

@@ -66,8 +66,8 @@ enum class AxialRefinement {
                                                          AxialRefinement refinement = AxialRefinement::OnElements);
 
 /// The point of `exact` near `near` that comes closest to the pose along its axis (a contact's
-/// counterpart on the exact surface).
+/// counterpart on the exact surface). Adds the rays it fires to `evaluations`.
 [[nodiscard]] SurfacePoint closest_along_axis(const PartSurface& exact, const Cutter& cutter, const ToolPosition& pos,
-                                              const SurfacePoint& near, double stop_mm);
+                                              const SurfacePoint& near, double stop_mm, int& evaluations);
 
 }  // namespace vcrf

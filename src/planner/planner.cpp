@@ -1,6 +1,7 @@
 #include "vcrf/planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -11,6 +12,7 @@
 #include "planner/full_grid.h"
 #include "planner/local_tilt_limit.h"
 #include "planner/parallel_chunks.h"
+#include "planner/pass_memory.h"
 #include "planner/pivot_frame.h"
 #include "planner/surface_search.h"
 #include "rays/circular_ray.h"
@@ -50,6 +52,10 @@ struct PolarGrid {
 };
 constexpr PolarGrid kPolarSmooth{6, 24, 2};
 constexpr PolarGrid kPolarRough{12, 48, 4};
+/// Warm starts: a sample start this close to a separate contact already found (in sample spacings) is in
+/// that contact's region and not searched again; the samples' own rays (the safety net) still hold the
+/// turn to theirs there.
+constexpr double kSameRegionSpacings = 4;
 
 /// What one sense of rotation found.
 struct SenseOutcome {
@@ -58,6 +64,20 @@ struct SenseOutcome {
   double limit = kInf;     // largest turn before cutting in at P
   int evaluations = 0;
 };
+
+/// Longest run of one pass planned in order (warm starts): longer passes are cut into runs of this many
+/// points, each starting cold, so that a footprint of a few long passes still spreads over the threads.
+constexpr std::size_t kMaxRun = 64;
+
+/// Where each run of footprint points starts (and, last, the footprint's size): a run is a stretch of
+/// consecutive points of the same pass, at most kMaxRun long.
+std::vector<std::size_t> pass_runs(const std::vector<FootprintPoint>& footprint) {
+  std::vector<std::size_t> starts{0};
+  for (std::size_t k = 1; k < footprint.size(); ++k)
+    if (footprint[k].pass != footprint[k - 1].pass || k - starts.back() == kMaxRun) starts.push_back(k);
+  starts.push_back(footprint.size());
+  return starts;
+}
 
 }  // namespace
 
@@ -69,6 +89,7 @@ struct Planner::Workspace {
   std::vector<double> turn[2];      // each selected sample's circular-ray turn, positive and negative sense
   std::vector<int> body_ids;        // samples within reach of the tool's body
   AxialTouchScratch touch;          // for the final touch on an exact surface (smooth models of meshes)
+  PassMemory memory;                // the previous position of the pass being planned (warm starts)
   explicit Workspace(int samples) : by_sample(samples, kInf) {}
 };
 
@@ -125,11 +146,15 @@ struct Planner::Impl {
   PositionReport plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work) const;
   /// Moves a cut pose along its axis to touch the exact surface; returns the evaluations spent.
   int touch_exact_surface(ToolPosition& pos, AxialTouchScratch& scratch) const;
+  /// `known_limit`: an upper bound of P's own limit in this sense (the closed form where P is smooth).
+  /// `warm`: the position has a neighbour's memory; `warm_q`: where to search first (the neighbour's Q in
+  /// this sense), if any.
   SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, bool smooth_at_p,
+                            double known_limit, bool warm, const std::optional<SurfacePoint>& warm_q,
                             Workspace& work) const;
   /// Starts for local searches: the discrete local minima of work.cost over work.ids, best first.
-  std::vector<int> starts(Workspace& work, int count) const {
-    return discrete_local_minima(work.ids, work.cost, neighbours, work.by_sample, count);
+  std::vector<DiscreteMinimum> starts(Workspace& work, int count) const {
+    return discrete_local_minima_with_rise(work.ids, work.cost, neighbours, work.by_sample, count);
   }
 };
 
@@ -148,6 +173,8 @@ Planner::Planner(const PartSurface& surface, const Cutter& cutter, const PlanOpt
     msg << "full-grid spacing must be a non-negative number of mm (0: from the drop tolerance)";
   else if (options.starts_per_search < 1 || options.starts_per_search > kMaxStartsPerSearch)
     msg << "starts per search must be 1 to " << kMaxStartsPerSearch << ", got " << options.starts_per_search;
+  else if (options.drop_only && options.strategy == PlanStrategy::FullGrid)
+    msg << "drop-only is a mode of the refined strategy, not of the full-grid baseline";
   if (!msg.str().empty()) throw InputError(msg.str());
   if (surface.samples().size() == 0) throw InputError("the surface has no samples");
   options.body.validate(cutter);
@@ -167,17 +194,28 @@ std::vector<PositionReport> Planner::plan_reports(const std::vector<FootprintPoi
                                                  const PlanExecution& run) const {
   if (footprint.empty()) throw InputError("the footprint is empty: no positions to plan");
   std::vector<PositionReport> reports(footprint.size());
-  const auto plan_range = [&](Workspace& work, std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const FootprintPoint& f = footprint[k];
-      reports[k] = impl_->plan(f.xy, f.kind, work);
-      reports[k].position.pass = f.pass;
-      reports[k].position.index = f.index;
+  // The jobs are runs of consecutive points of one pass, each planned in order from a memory of its
+  // own (warm starts): the runs depend on the footprint alone, so the result does not depend on which
+  // worker plans a run, nor on how many there are.
+  const std::vector<std::size_t> run_starts = pass_runs(footprint);
+  std::atomic<std::size_t> planned{0};
+  const auto plan_runs = [&](Workspace& work, std::size_t first, std::size_t last) {
+    for (std::size_t r = first; r < last; ++r) {
+      work.memory = {};
+      for (std::size_t k = run_starts[r]; k < run_starts[r + 1]; ++k) {
+        const FootprintPoint& f = footprint[k];
+        reports[k] = impl_->plan(f.xy, f.kind, work);
+        reports[k].position.pass = f.pass;
+        reports[k].position.index = f.index;
+      }
+      planned += run_starts[r + 1] - run_starts[r];
     }
   };
+  PlanProgress progress;
+  if (run.progress) progress = [&](std::size_t, std::size_t) { run.progress(planned.load(), footprint.size()); };
   const int samples = impl_->surface.samples().size();
-  for_each_chunk(footprint.size(), resolve_thread_count(run.threads), run.progress,
-                 [&] { return std::make_unique<Workspace>(samples); }, plan_range);
+  for_each_chunk(run_starts.size() - 1, resolve_thread_count(run.threads), progress,
+                 [&] { return std::make_unique<Workspace>(samples); }, plan_runs);
   const bool any_contact = std::any_of(reports.begin(), reports.end(), [](const PositionReport& r) {
     return r.position.kind == PositionKind::Cut && r.position.status != ContactStatus::NoSurface;
   });
@@ -193,16 +231,19 @@ Toolpath Planner::plan(const std::vector<FootprintPoint>& footprint, const PlanE
 }
 
 SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p,
-                                         bool smooth_at_p, Workspace& work) const {
+                                         bool smooth_at_p, double known_limit, bool warm,
+                                         const std::optional<SurfacePoint>& warm_q, Workspace& work) const {
   const SampleSet& samples = surface.samples();
   const double max_tilt = opt.max_tilt_deg * kDeg;
+  SenseOutcome out;
+  // Every ray fired counts: the polar grid, the searches, the polishing.
   const auto turn = [&](const Vec3& s) {
     if ((s - p.p).squaredNorm() < kExclusion * kExclusion) return kInf;
+    ++out.evaluations;
     const double beta = fire_circular_ray(cutter, frame.local(s), sense);
     return beta <= max_tilt ? beta : kInf;
   };
   work.cost = work.turn[sense > 0 ? 0 : 1];  // the samples' own rays, fired once for both senses
-  SenseOutcome out;
   const PointCost cost_fn = turn;
   // Starts whose basin an earlier search already ended in are skipped, so that the searches spent are
   // on distinct basins; ends in P's neighbourhood do not count, P's cone spans many basins' starts.
@@ -211,22 +252,58 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   struct Start {
     int face;
     Vec2 param;
-    bool polar;  // in polar coordinates about P (P's face only)
+    bool polar;         // in polar coordinates about P (P's face only)
+    double cost, rise;  // the start's own cost and rise (DiscreteMinimum)
+    bool first;         // the previous position's Q: searched first, not out of the budget
   };
   std::vector<Start> from_list;
+  const auto near_p = [&](int face, const Vec3& at) { return face == p.face && (at - p.p).norm() < polar_zone_mm; };
+  if (warm_q) from_list.push_back({warm_q->face, warm_q->param, near_p(warm_q->face, warm_q->p), -kInf, kInf, true});
   const PolarGrid grid = smooth_at_p ? kPolarSmooth : kPolarRough;
-  for (const Vec2& uv : polar_starts(surface, p, cost_fn, kNearP, polar_zone_mm, grid.radii, grid.angles, grid.starts))
-    from_list.push_back({p.face, uv, true});
-  for (int start : starts(work, kStartsOffered * opt.starts_per_search)) {
-    const int face = samples.face_of(start);
-    from_list.push_back({face, samples.params[start], face == p.face && (samples.points[start] - p.p).norm() < polar_zone_mm});
+  for (const PolarStart& g :
+       polar_starts_with_rise(surface, p, cost_fn, kNearP, polar_zone_mm, grid.radii, grid.angles, grid.starts))
+    from_list.push_back({p.face, g.param, true, g.cost, g.rise, false});
+  for (const DiscreteMinimum& m : starts(work, kStartsOffered * opt.starts_per_search)) {
+    const int face = samples.face_of(m.id);
+    from_list.push_back({face, samples.params[m.id], near_p(face, samples.points[m.id]), m.cost, m.rise, false});
   }
+  // With a warm start, a start is searched only if its basin may hold a turn that changes the outcome:
+  // one below the best separate contact so far or P's limit, within the tilt tolerance (a separate
+  // contact that close to the limit counts as a second contact).
+  const double tie = opt.tilt_tolerance_deg * kDeg;
+  const auto outcome_bound = [&] {
+    return std::min(out.separate, smooth_at_p ? known_limit : std::min(out.limit, known_limit));
+  };
+  // Warm: the separate contacts found so far. A start within kSameRegionSpacings of one is in that
+  // contact's region: the many discrete minima along one long, flat valley (a nearly conforming
+  // contact) would each end where the first search ended.
+  std::vector<Vec3> found;
+  const auto in_found_region = [&](const Vec3& at) {
+    return std::any_of(found.begin(), found.end(), [&](const Vec3& e) {
+      return (e - at).norm() < kSameRegionSpacings * samples.spacing_mm;
+    });
+  };
   int searches = 0;
-  for (const auto& [face, from, polar] : from_list) {
+  for (const auto& [face, from, polar, start_cost, rise, first] : from_list) {
     if (searches == opt.starts_per_search + grid.starts) break;
+    if (warm && !first) {
+      // A polar start, unless the neighbour's contact in this sense lay in its P's zone: searched only
+      // where the grid itself comes within the tie of the outcome (its cone is no quadratic basin).
+      // A start skipped still counts against the budget: warm, no start is searched that a cold start
+      // would not search (but the neighbour's Q).
+      const double room = polar && !(warm_q && near_p(warm_q->face, warm_q->p)) ? 0 : rise;
+      if (!may_improve(start_cost, room, outcome_bound(), -tie)) {
+        ++searches;
+        continue;
+      }
+    }
     const Vec3 s0 = surface.point(face, from);
     if (std::any_of(ends.begin(), ends.end(), [&](const Vec3& e) { return (e - s0).norm() < samples.spacing_mm; })) continue;
-    ++searches;
+    if (warm && !first && !polar && in_found_region(s0)) {
+      ++searches;
+      continue;
+    }
+    if (!first) ++searches;
     // Searches near P run about P, in polar coordinates; one that leaves that zone, or enters it,
     // carries on in the other coordinates.
     const auto around_p = [&](const Vec2& at) {
@@ -238,22 +315,13 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     SurfaceSearchResult r =
         polar ? around_p(from)
               : search_in_parameters(surface, face, from, cost_fn, step_stop_mm, tilt_settle, p.p, polar_zone_mm);
-    out.evaluations += r.evaluations;
     if (r.entered_zone) {
       // On P's face the search carries on about P; on a neighbouring face, in that face's parameters.
       r = r.at.face == p.face ? around_p(r.at.param)
                               : search_in_parameters(surface, r.at.face, r.at.param, cost_fn, step_stop_mm, tilt_settle);
-      out.evaluations += r.evaluations;
     }
-    if (r.reached_outer) {
-      r = search_in_parameters(surface, r.at.face, r.at.param, cost_fn, step_stop_mm, tilt_settle);
-      out.evaluations += r.evaluations;
-    }
-    if (!r.reached_centre) {
-      const int before = r.evaluations;
-      r = search_across_edges(surface, r, cost_fn, step_stop_mm, tilt_settle);
-      out.evaluations += r.evaluations - before;
-    }
+    if (r.reached_outer) r = search_in_parameters(surface, r.at.face, r.at.param, cost_fn, step_stop_mm, tilt_settle);
+    if (!r.reached_centre) r = search_across_edges(surface, r, cost_fn, step_stop_mm, tilt_settle);
     if (!r.reached_centre) {
       r.at = surface.polish(r.at, cost_fn, step_stop_mm);
       r.value = turn(r.at.p);
@@ -262,9 +330,12 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     if ((r.at.p - p.p).norm() >= polar_zone_mm) ends.push_back(r.at.p);
     if (r.reached_centre || (r.at.p - p.p).norm() < kNearP) {
       out.limit = std::min(out.limit, r.value);  // the search ran into P: its neighbourhood's own limit
-    } else if (r.value < out.separate) {
-      out.separate = r.value;
-      out.q = r.at;
+    } else {
+      if (warm && !in_found_region(r.at.p)) found.push_back(r.at.p);
+      if (r.value < out.separate) {
+        out.separate = r.value;
+        out.q = r.at;
+      }
     }
   }
   // Safety net: no sample away from P may reach the tool before the turn found. A basin whose start
@@ -288,12 +359,14 @@ int Planner::Impl::touch_exact_surface(ToolPosition& pos, AxialTouchScratch& scr
   if (pos.tilt_deg == 0) pos.drop_z += touch->shift;
   // The contacts become their counterparts on the exact surface: the points near them that come closest
   // to the moved tool (one of them, or some point between, is where it touches).
+  int evaluations = touch->evaluations;
   const auto counterpart = [&](const Vec3& c) {
-    return closest_along_axis(exact->view.surface, cutter, pos, SurfacePoint{c, c.head<2>(), false}, step_stop_mm).p;
+    return closest_along_axis(exact->view.surface, cutter, pos, SurfacePoint{c, c.head<2>(), false}, step_stop_mm,
+                              evaluations).p;
   };
   pos.p1 = counterpart(*pos.p1);
   if (pos.p2) pos.p2 = counterpart(*pos.p2);
-  return touch->evaluations;
+  return evaluations;
 }
 
 ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
@@ -351,27 +424,41 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   pos.axis = Vec3(0, 0, 1);
 
   // 1. Vertical rays from the samples in the shadow; refine the best few on the exact surface.
+  // The previous position of this pass, where it is a neighbour: its contacts are the first starts.
+  const PassMemory memory = opt.warm_starts && work.memory.reaches(xy) ? work.memory : PassMemory{};
+  const bool warm = memory.xy.has_value();
+  work.memory = PassMemory{};  // what this position hands the next, filled in as it is found
+  work.memory.xy = xy;
   index.samples_within(xy, cutter.ro + cutter.ri, work.ids);
   report.drop_samples = static_cast<int>(work.ids.size());
+  const auto sample_drop = [&](const Vec3& s) { return -touch_height(cutter, (s.head<2>() - xy).norm(), s.z()); };
+  // Every ray fired beyond the samples' own counts: the searches' and the polishing's.
   const auto drop_cost = [&](const Vec3& s) {
-    return -touch_height(cutter, (s.head<2>() - xy).norm(), s.z());
+    ++report.evaluations;
+    return sample_drop(s);
   };
   work.cost.resize(work.ids.size());
-  for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = drop_cost(samples.points[work.ids[k]]);
+  for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = sample_drop(samples.points[work.ids[k]]);
   double centre_z = -kInf;
   SurfacePoint p;
-  for (int start : starts(work, opt.starts_per_search)) {
+  const auto search_drop = [&](int face, const Vec2& from) {
     SurfaceSearchResult r = search_across_edges(
-        surface,
-        search_in_parameters(surface, samples.face_of(start), samples.params[start], drop_cost, step_stop_mm, kDropSettle),
-        drop_cost, step_stop_mm, kDropSettle);
-    report.evaluations += r.evaluations;
+        surface, search_in_parameters(surface, face, from, drop_cost, step_stop_mm, kDropSettle), drop_cost,
+        step_stop_mm, kDropSettle);
     r.at = surface.polish(r.at, drop_cost, step_stop_mm);
     r.value = drop_cost(r.at.p);
     if (-r.value > centre_z) {
       centre_z = -r.value;
       p = r.at;
     }
+  };
+  // The best sample starts (it lies within a cell of the touch, nearer than the previous position's P,
+  // a forward step away); warm, the others only where their basin lies away from the contact found
+  // and its samples leave room for a higher touch.
+  for (const DiscreteMinimum& m : starts(work, opt.starts_per_search)) {
+    const bool same_basin = (samples.points[m.id] - p.p).norm() < kSameBasinSpacings * samples.spacing_mm;
+    if (warm && centre_z > -kInf && (same_basin || !may_improve(m.cost, m.rise, -centre_z, 0))) continue;
+    search_drop(samples.face_of(m.id), samples.params[m.id]);
   }
   if (!place_dropped_tool(cutter, xy, centre_z, p.p, surface.bounds().max.z(), opt.lift_clearance_mm, pos))
     return report;
@@ -382,6 +469,10 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   const std::optional<PivotFrame> pivot = pivot_frame(cutter, xy, centre_z, p.p);
   if (!pivot) {
     pos.status = ContactStatus::FlatContact;
+    return report;
+  }
+  if (opt.drop_only) {
+    pos.status = ContactStatus::SingleContact;  // vertical as dropped, no tilt searched
     return report;
   }
   const PivotFrame& frame = *pivot;
@@ -425,16 +516,19 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
     }
     work.turn[0][k] = positive, work.turn[1][k] = negative;
   }
-  SenseOutcome senses[2] = {search_sense(+1, frame, p, smooth_at_p, work), search_sense(-1, frame, p, smooth_at_p, work)};
   // Where the surface is smooth at P its limit is the closed form; the rays' own values near P carry an
   // error of order (P's position error) / r and only stand in where there is no closed form.
+  const LocalTiltLimit known = smooth_at_p ? limit : flat_face_limit(cutter, lambda_p);
+  SenseOutcome senses[2] = {search_sense(+1, frame, p, smooth_at_p, known.positive, warm, memory.q[0], work),
+                            search_sense(-1, frame, p, smooth_at_p, known.negative, warm, memory.q[1], work)};
+  for (int k = 0; k < 2; ++k)
+    if (senses[k].separate < kInf) work.memory.q[k] = senses[k].q;
   if (smooth_at_p) {
     senses[0].limit = limit.positive;
     senses[1].limit = limit.negative;
   } else {
-    const LocalTiltLimit flat = flat_face_limit(cutter, lambda_p);
-    senses[0].limit = std::min(senses[0].limit, flat.positive);
-    senses[1].limit = std::min(senses[1].limit, flat.negative);
+    senses[0].limit = std::min(senses[0].limit, known.positive);
+    senses[1].limit = std::min(senses[1].limit, known.negative);
   }
   report.evaluations += senses[0].evaluations + senses[1].evaluations;
   report.curvature_limit_positive_deg = limit.positive / kDeg;

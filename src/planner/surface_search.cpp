@@ -68,8 +68,9 @@ Vec2 polar_param(const ParamDomain& d, const SurfacePoint& centre, double tau, d
 
 }  // namespace
 
-std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& centre, const PointCost& cost,
-                               double r_min_mm, double r_max_mm, int radii, int angles, int count) {
+std::vector<PolarStart> polar_starts_with_rise(const PartSurface& surface, const SurfacePoint& centre,
+                                               const PointCost& cost, double r_min_mm, double r_max_mm, int radii,
+                                               int angles, int count) {
   const ParamDomain d = surface.domain(centre.face);
   const double tau_min = std::log(r_min_mm / d.cell_mm), tau_max = std::log(r_max_mm / d.cell_mm);
   std::vector<double> value(static_cast<size_t>(radii) * angles);
@@ -81,24 +82,41 @@ std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& c
       param[i * angles + j] = uv;
       value[i * angles + j] = cost_at(surface, centre.face, uv, cost);
     }
-  std::vector<std::pair<double, int>> minima;
+  struct Minimum {
+    double value;
+    int at;
+    double rise;
+  };
+  std::vector<Minimum> minima;
   for (int i = 0; i < radii; ++i)
     for (int j = 0; j < angles; ++j) {
       const double v = value[i * angles + j];
       if (!std::isfinite(v)) continue;
       bool lowest = true;
+      double rise = -kInf;
       for (int di = -1; di <= 1 && lowest; ++di)
         for (int dj = -1; dj <= 1 && lowest; ++dj) {
           const int ii = i + di, jj = (j + dj + angles) % angles;
           if ((di == 0 && dj == 0) || ii < 0 || ii >= radii) continue;
           const double w = value[ii * angles + jj];
           lowest = v < w || (v == w && i * angles + j < ii * angles + jj);
+          if (std::isfinite(w)) rise = std::max(rise, w - v);
         }
-      if (lowest) minima.emplace_back(v, i * angles + j);
+      if (lowest) minima.push_back({v, i * angles + j, rise > -kInf ? rise : kInf});
     }
-  std::sort(minima.begin(), minima.end());
+  std::sort(minima.begin(), minima.end(),
+            [](const Minimum& a, const Minimum& b) { return a.value < b.value || (a.value == b.value && a.at < b.at); });
+  std::vector<PolarStart> out;
+  for (int k = 0; k < std::min(count, static_cast<int>(minima.size())); ++k)
+    out.push_back({param[minima[k].at], minima[k].value, minima[k].rise});
+  return out;
+}
+
+std::vector<Vec2> polar_starts(const PartSurface& surface, const SurfacePoint& centre, const PointCost& cost,
+                               double r_min_mm, double r_max_mm, int radii, int angles, int count) {
   std::vector<Vec2> out;
-  for (int k = 0; k < std::min(count, static_cast<int>(minima.size())); ++k) out.push_back(param[minima[k].second]);
+  for (const PolarStart& s : polar_starts_with_rise(surface, centre, cost, r_min_mm, r_max_mm, radii, angles, count))
+    out.push_back(s.param);
   return out;
 }
 

@@ -41,6 +41,19 @@ struct SurfaceSearchResult {
                                                 double r_max_mm, double stop_mm, double value_tolerance,
                                                 bool stop_at_centre = false);
 
+/// A start of the polar grid: its parameter, its cost, and the largest rise from it to a grid
+/// neighbour with a finite cost (+infinity without one), as DiscreteMinimum's.
+struct PolarStart {
+  Vec2 param;
+  double cost;
+  double rise;
+};
+
+/// As polar_starts, with each start's cost and rise.
+[[nodiscard]] std::vector<PolarStart> polar_starts_with_rise(const PartSurface& surface, const SurfacePoint& centre,
+                                                             const PointCost& cost, double r_min_mm, double r_max_mm,
+                                                             int radii, int angles, int count);
+
 /// Starts for search_around: `cost` on a polar grid about `centre` (radii log-spaced from r_min_mm to
 /// r_max_mm, `angles` directions), and the parameters of its `count` lowest discrete local minima (ring
 /// neighbours wrap round). Near a first contact on a mesh the costs run in narrow radial valleys that a

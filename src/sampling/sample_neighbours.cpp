@@ -23,11 +23,13 @@ SampleNeighbours::SampleNeighbours(const SampleSet& samples) {
   for (const auto& l : lists) adjacent_.insert(adjacent_.end(), l.begin(), l.end());
 }
 
-std::vector<int> discrete_local_minima(const std::vector<int>& ids, const std::vector<double>& cost,
-                                       const SampleNeighbours& neighbours, std::vector<double>& by_sample,
-                                       int count) {
+std::vector<DiscreteMinimum> discrete_local_minima_with_rise(const std::vector<int>& ids,
+                                                             const std::vector<double>& cost,
+                                                             const SampleNeighbours& neighbours,
+                                                             std::vector<double>& by_sample, int count) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < ids.size(); ++k) by_sample[ids[k]] = cost[k];
-  std::vector<std::pair<double, int>> minima;
+  std::vector<DiscreteMinimum> minima;
   for (size_t k = 0; k < ids.size(); ++k) {
     const double c = cost[k];
     if (!std::isfinite(c)) continue;
@@ -36,13 +38,26 @@ std::vector<int> discrete_local_minima(const std::vector<int>& ids, const std::v
     const bool lowest = std::all_of(nb.begin(), nb.end(), [&](int j) {
       return c < by_sample[j] || (c == by_sample[j] && id < j);
     });
-    if (lowest) minima.emplace_back(c, id);
+    if (!lowest) continue;
+    double rise = -kInf;
+    for (int j : nb)
+      if (std::isfinite(by_sample[j])) rise = std::max(rise, by_sample[j] - c);
+    minima.push_back({id, c, rise > -kInf ? rise : kInf});
   }
-  for (int id : ids) by_sample[id] = std::numeric_limits<double>::infinity();
-  std::sort(minima.begin(), minima.end());
+  for (int id : ids) by_sample[id] = kInf;
+  std::sort(minima.begin(), minima.end(), [](const DiscreteMinimum& a, const DiscreteMinimum& b) {
+    return a.cost < b.cost || (a.cost == b.cost && a.id < b.id);
+  });
   if (static_cast<int>(minima.size()) > count) minima.resize(count);
+  return minima;
+}
+
+std::vector<int> discrete_local_minima(const std::vector<int>& ids, const std::vector<double>& cost,
+                                       const SampleNeighbours& neighbours, std::vector<double>& by_sample,
+                                       int count) {
   std::vector<int> out;
-  for (const auto& m : minima) out.push_back(m.second);
+  for (const DiscreteMinimum& m : discrete_local_minima_with_rise(ids, cost, neighbours, by_sample, count))
+    out.push_back(m.id);
   return out;
 }
 

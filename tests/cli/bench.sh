@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # vcrf bench on one paper workload: the JSON is written and complete, the toolpath is identical for one
-# and for all threads, and the default's accuracy against the finer reference is within the tolerances
+# and for all threads, the default's accuracy against the finer reference is within the tolerances, cold
+# starts agree with it to within them, drop-only runs
 # (no timing is asserted: times are the bench's to print, not a test's to judge).
 set -euo pipefail
 VCRF=${VCRF:?set VCRF to the vcrf binary}
@@ -22,6 +23,11 @@ assert w["max_drop_error_mm"] < 1e-4 and w["max_tilt_error_deg"] < 1e-3, (w["max
 b = w["baseline"]
 assert b["strategy"] == "full-grid" and b["max_drop_error_mm"] < 1e-4, b
 assert b["seconds_per_position"] > 0 and w["seconds_per_position_1_thread"] > 0
+c = w["cold_starts"]  # warm starts change nothing beyond the tolerances
+# (a second contact that ties with P's limit within the tilt tolerance may be named either way: a few)
+assert c["max_drop_difference_mm"] < 1e-4 and c["max_tilt_difference_deg"] < 1e-3 and c["status_differs"] <= 8, c
+o = w["drop_only"]
+assert o["seconds_per_position"] > 0 and o["evaluations_per_position"] < w["evaluations_per_position"], o
 print("bench JSON: ok")
 PY
 # A workload without the baseline shows '-' in the columns it did not measure, never nan.
