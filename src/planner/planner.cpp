@@ -55,7 +55,7 @@ constexpr PolarGrid kPolarRough{12, 48, 4};
 /// Warm starts: a sample start this close to a separate contact already found (in sample spacings) is in
 /// that contact's region and not searched again; the samples' own rays (the safety net) still hold the
 /// turn to theirs there.
-constexpr double kSameRegionSpacings = 4;
+constexpr double kSameRegionSpacings = 2;
 
 /// What one sense of rotation found.
 struct SenseOutcome {
@@ -287,12 +287,12 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   for (const auto& [face, from, polar, start_cost, rise, first] : from_list) {
     if (searches == opt.starts_per_search + grid.starts) break;
     if (warm && !first) {
-      // A polar start, unless the neighbour's contact in this sense lay in its P's zone: searched only
-      // where the grid itself comes within the tie of the outcome (its cone is no quadratic basin).
       // A start skipped still counts against the budget: warm, no start is searched that a cold start
-      // would not search (but the neighbour's Q).
-      const double room = polar && !(warm_q && near_p(warm_q->face, warm_q->p)) ? 0 : rise;
-      if (!may_improve(start_cost, room, outcome_bound(), -tie)) {
+      // would not search (but the neighbour's Q). Polar starts take their rise on the polar grid: a
+      // grid that stays above the outcome can still hide a lower valley running out from P between
+      // its directions (measured: a random patch gouged by 9e-4 mm when they were held to the grid's
+      // own values).
+      if (!may_improve(start_cost, rise, outcome_bound(), -tie)) {
         ++searches;
         continue;
       }
