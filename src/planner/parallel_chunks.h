@@ -6,18 +6,29 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "vcrf/error.h"
 #include "vcrf/plan_execution.h"
 
 namespace vcrf {
+
+/// The message of a worker's failure to build its scratch space.
+inline std::string scratch_failure(int worker, const char* cause) {
+  return "worker thread " + std::to_string(worker) + " could not build its scratch space: " + cause;
+}
 
 /// Calls run(scratch, begin, end) over consecutive chunks of [0, n) on `threads` workers (the caller is
 /// one of them), each holding the scratch make_scratch() gave it. Chunks are handed out in order from a
 /// shared counter; which worker runs a chunk never matters to a result written to its own slot.
 /// `progress` is called from the calling thread only. The first exception thrown by a job is rethrown
-/// once every worker has stopped.
+/// once every worker has stopped; one thrown by make_scratch() (out of memory for a worker's scratch)
+/// is caught in its worker as well (an exception leaving a thread would end the process) and reaches the
+/// caller with that context: an InputError stays an InputError, anything else becomes a
+/// std::runtime_error naming the worker and the cause.
 template <class MakeScratch, class Run>
 void for_each_chunk(std::size_t n, int threads, const PlanProgress& progress, MakeScratch make_scratch, Run run) {
   // No more workers than jobs: each would build its scratch for nothing.
@@ -29,8 +40,26 @@ void for_each_chunk(std::size_t n, int threads, const PlanProgress& progress, Ma
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   std::mutex error_mutex;
-  const auto work = [&](bool report) {
-    auto scratch = make_scratch();
+  const auto keep_first = [&](std::exception_ptr e) {
+    const std::lock_guard lock(error_mutex);
+    if (!error) error = std::move(e);
+    failed = true;
+  };
+  const auto work = [&](int worker) {
+    const bool report = worker == 0;
+    decltype(make_scratch()) scratch;
+    try {
+      scratch = make_scratch();
+    } catch (const InputError& e) {
+      keep_first(std::make_exception_ptr(InputError(scratch_failure(worker, e.what()))));
+      return;
+    } catch (const std::exception& e) {
+      keep_first(std::make_exception_ptr(std::runtime_error(scratch_failure(worker, e.what()))));
+      return;
+    } catch (...) {
+      keep_first(std::make_exception_ptr(std::runtime_error(scratch_failure(worker, "unknown error"))));
+      return;
+    }
     while (!failed.load(std::memory_order_relaxed)) {
       const std::size_t begin = next.fetch_add(chunk);
       if (begin >= n) break;
@@ -38,17 +67,15 @@ void for_each_chunk(std::size_t n, int threads, const PlanProgress& progress, Ma
       try {
         run(*scratch, begin, end);
       } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
+        keep_first(std::current_exception());
       }
       const std::size_t now = done.fetch_add(end - begin) + (end - begin);
       if (report && progress) progress(now, n);
     }
   };
   std::vector<std::jthread> workers;
-  for (int k = 1; k < threads; ++k) workers.emplace_back(work, false);
-  work(true);
+  for (int k = 1; k < threads; ++k) workers.emplace_back(work, k);
+  work(0);
   for (std::jthread& w : workers) w.join();
   if (error) std::rethrow_exception(error);
   if (progress) progress(n, n);

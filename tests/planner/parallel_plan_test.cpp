@@ -2,7 +2,11 @@
 // on a patch and on a mesh; an exception on a worker reaches the caller.
 #include <gtest/gtest.h>
 
+#include <new>
+#include <thread>
+
 #include "planner/parallel_chunks.h"
+#include "vcrf/error.h"
 #include "vcrf/mesh_surface.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
@@ -59,6 +63,31 @@ TEST(ParallelChunks, CoversEveryJobOnceAndRethrowsAWorkersException) {
                                 if (b >= 50) throw std::runtime_error("job failed");
                               }),
                std::runtime_error);
+}
+
+TEST(ParallelChunks, AWorkerThatCannotBuildItsScratchDoesNotEndTheProcess) {
+  // Every worker but the calling one fails to build its scratch (as a std::bad_alloc would): the error
+  // reaches the caller with the worker named, and the jobs the caller ran are done.
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<int> hits(200, 0);
+  try {
+    for_each_chunk(hits.size(), 3, {},
+                   [&] {
+                     if (std::this_thread::get_id() != caller) throw std::bad_alloc();
+                     return std::make_unique<int>(0);
+                   },
+                   [&](int&, std::size_t b, std::size_t e) {
+                     for (std::size_t k = b; k < e; ++k) ++hits[k];
+                   });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("could not build its scratch space"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("worker thread"), std::string::npos) << e.what();
+  }
+  // An InputError keeps its type (the CLI turns it into "vcrf: ..." and exit 2).
+  EXPECT_THROW(for_each_chunk(10, 1, {}, []() -> std::unique_ptr<int> { throw InputError("too many samples"); },
+                              [](int&, std::size_t, std::size_t) {}),
+               InputError);
 }
 
 }  // namespace
