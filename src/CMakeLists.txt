@@ -28,6 +28,7 @@ add_library(vcrf_core
   planner/footprint.cpp
   planner/full_grid.cpp
   planner/axial_clearance.cpp
+  planner/pose_interference.cpp
   planner/plan_execution.cpp
   motion/part_region.cpp
   motion/raster_layout.cpp

@@ -49,6 +49,8 @@ void print_motion(const MotionReport& m) {
               m.segments, m.links, m.clearance_z_mm);
   std::printf("  not cut        %d off the part, %d with a contact on its edge, %d alone between them, %d for the tool's body\n",
               m.off_part, m.edge_contacts, m.short_segments, m.body_collisions);
+  if (m.interferences > 0)
+    std::printf("  interference   %d not cut: the final check found the part inside the cutter\n", m.interferences);
   std::printf("  refined        %d positions added for the axis step, %d for the chordal tolerance; %d splits\n",
               m.added_for_axis, m.added_for_chord, m.splits);
   std::printf("  axis step      largest %.3f deg (%.3f deg before refinement)\n", m.largest_axis_step_deg,
@@ -109,6 +111,8 @@ void print_summary(const Toolpath& path, const std::string& surface, const Cutte
   if (!motion) std::printf("  off the part   %d\n", counts[ContactStatus::NoSurface]);
   if (!motion) std::printf("  body collision %d   (not cut: the tool's body, shank or holder meets the part)\n",
                            counts[ContactStatus::BodyCollision]);
+  if (!motion) std::printf("  interference   %d   (not cut: the final check found the part inside the cutter)\n",
+                           counts[ContactStatus::Interference]);
   if (drop.lo <= drop.hi) {
     std::printf("  drop_z         %.6f .. %.6f mm\n", drop.lo, drop.hi);
     std::printf("  tilt           %.4f .. %.4f deg\n", tilt.lo, tilt.hi);
@@ -171,6 +175,20 @@ void warn_of_body_collisions(const Toolpath& path, const MotionReport* motion) {
     for (const ToolPosition& p : path.positions)
       if (p.status == ContactStatus::BodyCollision && count++ == 0) first = p.tip;
   }
+  int refused = 0;
+  std::optional<Vec3> first_refused;
+  if (motion) {
+    refused = motion->interferences;
+    first_refused = motion->first_interference;
+  } else {
+    for (const ToolPosition& p : path.positions)
+      if (p.status == ContactStatus::Interference && refused++ == 0) first_refused = p.tip;
+  }
+  if (refused > 0 && first_refused)
+    std::fprintf(stderr,
+                 "vcrf: warning: %d position%s not cut: the planner's final check found the part inside the cutter "
+                 "(status interference), the first with its tip at (%.6g, %.6g, %.6g)\n",
+                 refused, refused == 1 ? "" : "s", first_refused->x(), first_refused->y(), first_refused->z());
   if (count == 0 || !first) return;
   std::fprintf(stderr,
                "vcrf: warning: %d position%s not cut: the tool's body, shank or holder would meet the part "

@@ -65,6 +65,21 @@ void prepare_post(const po::variables_map& vm, const std::string& format, PostAr
 
 namespace {
 
+/// Nor the cutting edge into the part where the planner's final check could not clear a pose.
+void refuse_interferences(const Toolpath& path) {
+  int count = 0;
+  const ToolPosition* first = nullptr;
+  for (const ToolPosition& p : path.positions)
+    if (p.kind == PositionKind::Cut && p.status == ContactStatus::Interference && count++ == 0) first = &p;
+  if (!first) return;
+  std::ostringstream msg;
+  msg << count << " cut position" << (count == 1 ? " is" : "s are") << " refused by the planner's final check "
+      << "(status interference: the part inside the cutter), the first pass " << first->pass << " index "
+      << first->index << " with its tip at (" << first->tip.x() << ", " << first->tip.y() << ", " << first->tip.z()
+      << "): plan as motion (the default never cuts them) or plan with a finer --sample-spacing";
+  throw InputError(msg.str());
+}
+
 /// A program must never drive the tool's body, shank or holder into the part: a toolpath holding cut
 /// positions refused for the body (the paper's scheme keeps them, with their status) is not posted.
 void refuse_body_collisions(const Toolpath& path) {
@@ -72,7 +87,7 @@ void refuse_body_collisions(const Toolpath& path) {
   const ToolPosition* first = nullptr;
   for (const ToolPosition& p : path.positions)
     if (p.kind == PositionKind::Cut && p.status == ContactStatus::BodyCollision && count++ == 0) first = &p;
-  if (!first) return;
+  if (!first) return refuse_interferences(path);
   std::ostringstream msg;
   msg << count << " cut position" << (count == 1 ? " is" : "s are") << " refused for the tool's body (status "
       << "body-collision), the first pass " << first->pass << " index " << first->index << " with its tip at ("

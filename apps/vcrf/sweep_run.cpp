@@ -30,6 +30,7 @@ void count_positions(const Toolpath& path, SweepOutcome& out) {
       case ContactStatus::NoSurface: ++out.no_surface; break;
       case ContactStatus::Blended: ++out.limited_at_p; break;  // one contact, tilted
       case ContactStatus::BodyCollision: ++out.no_surface; break;  // not cut
+      case ContactStatus::Interference: ++out.no_surface; break;   // not cut
       case ContactStatus::Lift:
       case ContactStatus::Link: break;
     }

@@ -70,6 +70,10 @@ struct MotionReport {
   /// shank or holder would meet the part there (ContactStatus::BodyCollision).
   int body_collisions = 0;
   std::optional<Vec3> first_body_collision;  ///< the tip of the first of them
+  /// Stations not cut because the planner's final interference check found the part inside the cutter
+  /// and could not correct the pose (ContactStatus::Interference).
+  int interferences = 0;
+  std::optional<Vec3> first_interference;  ///< the tip of the first of them
 };
 
 /// Lays the passes over the part (its outline, within options.boundary), plans every station with

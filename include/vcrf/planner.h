@@ -47,6 +47,11 @@ struct PlanOptions {
   /// The tool's body, shank and holder: a cut pose that would put a sample of the part deeper than
   /// drop_tolerance_mm inside one of them gets status BodyCollision (docs/cutters.md, "The tool body").
   ToolBody body;
+  /// The final interference check of every chosen cut pose (docs/method.md, "Final interference
+  /// check"): the part found inside the tool deeper than drop_tolerance_mm is corrected (re-dropped,
+  /// or turned back to a lower tilt), else the position gets status Interference. Off only to measure
+  /// what it costs and what it catches.
+  bool check_poses = true;
 };
 
 /// One cut position and how it was reached.
@@ -59,6 +64,10 @@ struct PositionReport {
   double limit_negative_deg = 0;
   double curvature_limit_positive_deg = 0;  ///< the part of it from the curvature at P (inf if not smooth there)
   double curvature_limit_negative_deg = 0;
+  int check_refined = 0;         ///< local maxima the final interference check refined
+  /// What the final check corrected: 0 nothing; else how many corrections it took (a re-drop, a lower
+  /// tilt, a lift along the axis onto the exact surface).
+  int corrections = 0;
 };
 
 /// Builds the shadow index once, then answers many positions from it.

@@ -65,7 +65,16 @@ enum class ContactStatus {
   /// Not cut: at the pose the tool's body, shank or holder (vcrf/tool_body.h) would meet the part. The
   /// row keeps the pose found for the cutting edge, to show where.
   BodyCollision,
+  /// Not cut: the planner's final interference check (docs/method.md, "Final interference check") found
+  /// the part inside the cutting edge at the chosen pose and no correction (re-drop, lower tilt) cleared
+  /// it. The row keeps the pose, to show where.
+  Interference,
 };
+
+/// True for the statuses of cut rows that must never be cut (posts refuse them, the motion skips them).
+[[nodiscard]] constexpr bool refused_for_cutting(ContactStatus status) {
+  return status == ContactStatus::BodyCollision || status == ContactStatus::Interference;
+}
 
 [[nodiscard]] std::string_view to_string(ContactStatus status);
 

@@ -60,7 +60,8 @@ int parse_int(const std::string& s, const std::string& where) {
 ContactStatus status_from_string(const std::string& s, const std::string& where) {
   for (ContactStatus st : {ContactStatus::TwoContacts, ContactStatus::LimitedAtP, ContactStatus::SingleContact,
                            ContactStatus::FlatContact, ContactStatus::NoSurface, ContactStatus::Lift,
-                           ContactStatus::Blended, ContactStatus::Link, ContactStatus::BodyCollision})
+                           ContactStatus::Blended, ContactStatus::Link, ContactStatus::BodyCollision,
+                           ContactStatus::Interference})
     if (to_string(st) == s) return st;
   throw InputError(where + ": unknown status '" + s + "'");
 }
@@ -238,6 +239,7 @@ std::string_view to_string(ContactStatus status) {
     case ContactStatus::Blended: return "blended";
     case ContactStatus::Link: return "link";
     case ContactStatus::BodyCollision: return "body-collision";
+    case ContactStatus::Interference: return "interference";
   }
   return "?";
 }
@@ -269,13 +271,17 @@ const std::string& toolpath_csv_header() {
 std::string toolpath_to_csv(const Toolpath& path) {
   // The CSV has no status column: a cut row refused for the tool's body would read back as a cut, and a
   // post would drive the body into the part. Such a toolpath is written as JSON only.
-  const auto refused = std::count_if(path.positions.begin(), path.positions.end(), [](const ToolPosition& p) {
-    return p.kind == PositionKind::Cut && p.status == ContactStatus::BodyCollision;
-  });
-  if (refused > 0)
-    throw InputError(std::to_string(refused) + " cut position" + (refused == 1 ? " is" : "s are") +
-                     " refused for the tool's body (status body-collision), which CSV cannot say (it would read back "
-                     "as a cut): write JSON (--format json or an --out ending in .json), or plan as motion");
+  for (const ContactStatus status : {ContactStatus::BodyCollision, ContactStatus::Interference}) {
+    const auto refused = std::count_if(path.positions.begin(), path.positions.end(), [&](const ToolPosition& p) {
+      return p.kind == PositionKind::Cut && p.status == status;
+    });
+    if (refused > 0)
+      throw InputError(std::to_string(refused) + " cut position" + (refused == 1 ? " is" : "s are") + " refused " +
+                       (status == ContactStatus::BodyCollision ? "for the tool's body" : "by the planner's final check") +
+                       " (status " + std::string(to_string(status)) +
+                       "), which CSV cannot say (it would read back as a cut): write JSON (--format json or an --out "
+                       "ending in .json), or plan as motion");
+  }
   std::string out = toolpath_csv_header() + "\n";
   auto point = [&](const std::optional<Vec3>& p) {
     if (!p) return std::string(",,");

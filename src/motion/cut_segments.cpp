@@ -5,6 +5,7 @@ namespace vcrf {
 StationVerdict judge_station(const ToolPosition& position, const PartRegion& region) {
   if (position.status == ContactStatus::NoSurface || !position.p1) return StationVerdict::OffPart;
   if (position.status == ContactStatus::BodyCollision) return StationVerdict::BodyCollision;
+  if (position.status == ContactStatus::Interference) return StationVerdict::Interference;
   for (const auto& contact : {position.p1, position.p2})
     if (contact && region.near_part_edge(contact->head<2>(), kEdgeProbeMm)) return StationVerdict::EdgeContact;
   return StationVerdict::OnPart;
@@ -29,6 +30,10 @@ std::vector<std::vector<ToolPosition>> cutting_segments(const RasterLayout& layo
       case StationVerdict::EdgeContact: ++counts.edge_contacts, close_run(); break;
       case StationVerdict::BodyCollision:
         if (counts.body_collisions++ == 0) counts.first_body_collision = positions[k].tip;
+        close_run();
+        break;
+      case StationVerdict::Interference:
+        if (counts.interferences++ == 0) counts.first_interference = positions[k].tip;
         close_run();
         break;
     }

@@ -16,6 +16,7 @@ enum class StationVerdict {
   OffPart,      ///< the tool touches nothing
   EdgeContact,  ///< a contact lies on the region's edge: the tool would roll over it
   BodyCollision,  ///< the tool's body, shank or holder would meet the part (ContactStatus::BodyCollision)
+  Interference,   ///< the planner's final check found the part inside the cutter (ContactStatus::Interference)
 };
 
 /// A contact this close to the region's edge (mm) counts as on it: the planner puts contacts on a
@@ -29,6 +30,8 @@ inline constexpr double kEdgeProbeMm = 1e-4;
 struct SegmentCounts {
   int off_part = 0, edge_contacts = 0, short_segments = 0, body_collisions = 0;
   std::optional<Vec3> first_body_collision;  ///< tip of the first station refused for its body
+  int interferences = 0;                     ///< stations refused by the planner's final check
+  std::optional<Vec3> first_interference;    ///< tip of the first of them
 };
 
 /// Runs of consecutive stations of one pass and one stretch that are on the part, each of at least two

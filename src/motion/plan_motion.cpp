@@ -36,6 +36,9 @@ void RefinedPasses::append(RefinedPasses&& other) {
   if (counts.body_collisions == 0 && other.counts.first_body_collision)
     counts.first_body_collision = other.counts.first_body_collision;
   counts.body_collisions += other.counts.body_collisions;
+  if (counts.interferences == 0 && other.counts.first_interference)
+    counts.first_interference = other.counts.first_interference;
+  counts.interferences += other.counts.interferences;
   refinement += other.refinement;
   passes += other.passes;
   stations += other.stations;
@@ -79,11 +82,15 @@ RefinedPasses refine_passes(const Planner& planner, const PartRegion& region, co
     for (auto& s : r.segments) {
       std::vector<ToolPosition> clear_run;
       for (ToolPosition& p : s) {
-        if (p.status != ContactStatus::BodyCollision) {
+        if (!refused_for_cutting(p.status)) {
           clear_run.push_back(std::move(p));
           continue;
         }
-        if (out.counts.body_collisions++ == 0) out.counts.first_body_collision = p.tip;
+        if (p.status == ContactStatus::Interference) {
+          if (out.counts.interferences++ == 0) out.counts.first_interference = p.tip;
+        } else if (out.counts.body_collisions++ == 0) {
+          out.counts.first_body_collision = p.tip;
+        }
         keep(std::move(clear_run));
         clear_run.clear();
       }
@@ -123,6 +130,8 @@ Toolpath link_passes(const RefinedPasses& passes, const PartSurface& part, const
   out.short_segments = passes.counts.short_segments;
   out.body_collisions = passes.counts.body_collisions;
   out.first_body_collision = passes.counts.first_body_collision;
+  out.interferences = passes.counts.interferences;
+  out.first_interference = passes.counts.first_interference;
   if (report) *report = out;
   return path;
 }

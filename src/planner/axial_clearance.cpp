@@ -19,22 +19,6 @@ constexpr int kReachAttempts = 4;
 /// The parameter search runs until its moves gain less than this (mm of touch height), as the drop's.
 constexpr double kTouchSettle = 1e-13;
 
-/// The tool's own frame: centre of the insert-centre plane, and the axis with two unit normals.
-struct ToolFrame {
-  Vec3 centre, axis, u, w;
-  ToolFrame(const Cutter& cutter, const ToolPosition& pos) : centre(pos.tip + cutter.ri * pos.axis), axis(pos.axis) {
-    const Vec3 helper = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    u = axis.cross(helper).normalized();
-    w = axis.cross(u);
-  }
-  /// Height along the axis, above the insert-centre plane, at which the tool moving along its axis
-  /// touches s (-infinity where the axis-parallel ray through s misses the tool).
-  [[nodiscard]] double touch(const Cutter& cutter, const Vec3& s) const {
-    const Vec3 d = s - centre;
-    return touch_height(cutter, std::hypot(d.dot(u), d.dot(w)), d.dot(axis));
-  }
-};
-
 }  // namespace
 
 std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutter& cutter, const ToolPosition& pos,

@@ -4,10 +4,12 @@
 // point meets the tool's lower sheet at the height touch_height() gives (docs/meshes.md).
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
 #include "sampling/sample_neighbours.h"
+#include "rays/vertical_ray.h"
 #include "sampling/shadow_index.h"
 #include "vcrf/cutter.h"
 #include "vcrf/part_surface.h"
@@ -15,6 +17,22 @@
 #include "vcrf/toolpath.h"
 
 namespace vcrf {
+
+/// The tool's own frame: centre of the insert-centre plane, and the axis with two unit normals.
+struct ToolFrame {
+  Vec3 centre, axis, u, w;
+  ToolFrame(const Cutter& cutter, const ToolPosition& pos) : centre(pos.tip + cutter.ri * pos.axis), axis(pos.axis) {
+    const Vec3 helper = std::abs(axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    u = axis.cross(helper).normalized();
+    w = axis.cross(u);
+  }
+  /// Height along the axis, above the insert-centre plane, at which the tool moving along its axis
+  /// touches s (-infinity where the axis-parallel ray through s misses the tool).
+  [[nodiscard]] double touch(const Cutter& cutter, const Vec3& s) const {
+    const Vec3 d = s - centre;
+    return touch_height(cutter, std::hypot(d.dot(u), d.dot(w)), d.dot(axis));
+  }
+};
 
 struct AxialTouch {
   double shift = 0;  ///< along the axis (mm): > 0 lifts the tool off a point it entered, < 0 lowers it to touch

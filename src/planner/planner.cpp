@@ -12,6 +12,7 @@
 #include "planner/local_tilt_limit.h"
 #include "planner/parallel_chunks.h"
 #include "planner/pivot_frame.h"
+#include "planner/pose_interference.h"
 #include "planner/surface_search.h"
 #include "rays/circular_ray.h"
 #include "rays/vertical_ray.h"
@@ -50,6 +51,22 @@ struct PolarGrid {
 };
 constexpr PolarGrid kPolarSmooth{6, 24, 2};
 constexpr PolarGrid kPolarRough{12, 48, 4};
+/// The final check refines every local maximum of the samples' axial clearance within this many sample
+/// spacings of touching (src/planner/pose_interference.h): a basin's peak rising more than that above its
+/// best sample would need a slope above 1 in the tool's frame.
+constexpr double kCheckBandSpacings = 1.0;
+/// Re-drops the final check may make at one position (each lifts the tool onto the deepest point found).
+constexpr int kMaxRedrops = 4;
+/// Halvings of the tilt when the final check turns a pose back to a lower tilt.
+constexpr int kMaxTiltHalvings = 60;
+/// Lifts along the axis onto an exact surface the final check may make at one position.
+constexpr int kMaxLifts = 4;
+
+/// A drop found by the final check: the insert-centre plane's height and the first contact.
+struct DropFound {
+  double centre_z;
+  SurfacePoint p;
+};
 
 /// What one sense of rotation found.
 struct SenseOutcome {
@@ -69,6 +86,7 @@ struct Planner::Workspace {
   std::vector<double> turn[2];      // each selected sample's circular-ray turn, positive and negative sense
   std::vector<int> body_ids;        // samples within reach of the tool's body
   AxialTouchScratch touch;          // for the final touch on an exact surface (smooth models of meshes)
+  PoseCheckScratch check;           // for the final interference check
   explicit Workspace(int samples) : by_sample(samples, kInf) {}
 };
 
@@ -108,8 +126,21 @@ struct Planner::Impl {
   PositionReport plan(const Vec2& xy, PositionKind kind, Workspace& work) const {
     PositionReport report = plan_on_surface(xy, kind, work);
     if (exact) report.evaluations += touch_exact_surface(report.position, work.touch);
+    if (opt.check_poses) final_check(xy, kind, report, work);
     check_body(report.position, work.body_ids);
     return report;
+  }
+  /// The final interference check of a chosen cut pose, on the exact surface, and its corrections
+  /// (docs/method.md, "Final interference check").
+  void final_check(const Vec2& xy, PositionKind kind, PositionReport& report, Workspace& work) const;
+  /// pose_interference on `s`, its work added to `report`.
+  PoseInterference interference(const ExactSurface& s, const ToolPosition& pose, Workspace& work,
+                                PositionReport& report) const {
+    const PoseInterference hit = pose_interference(s, cutter, pose, kCheckBandSpacings * s.surface.samples().spacing_mm,
+                                                   step_stop_mm, work.check);
+    report.check_refined += hit.refined;
+    report.evaluations += hit.evaluations;
+    return hit;
   }
   /// Marks a cut pose BodyCollision when a sample of the planning surface (or of the exact one it
   /// stands in for) lies deeper than the drop tolerance inside the body, shank or holder.
@@ -122,7 +153,9 @@ struct Planner::Impl {
     if (hit(surface, index) || (exact && hit(exact->view.surface, exact->index)))
       pos.status = ContactStatus::BodyCollision;
   }
-  PositionReport plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work) const;
+  /// Plans on the planning surface; with `found`, from that drop instead of the drop's own search.
+  PositionReport plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work,
+                                 const std::optional<DropFound>& found = std::nullopt) const;
   /// Moves a cut pose along its axis to touch the exact surface; returns the evaluations spent.
   int touch_exact_surface(ToolPosition& pos, AxialTouchScratch& scratch) const;
   SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, bool smooth_at_p,
@@ -296,6 +329,103 @@ int Planner::Impl::touch_exact_surface(ToolPosition& pos, AxialTouchScratch& scr
   return touch->evaluations;
 }
 
+void Planner::Impl::final_check(const Vec2& xy, PositionKind kind, PositionReport& report, Workspace& work) const {
+  if (report.position.kind != PositionKind::Cut || !report.position.p1) return;
+  const double tolerance = opt.drop_tolerance_mm;
+  const ExactSurface gap = gap_surface();
+  PoseInterference hit = interference(gap, report.position, work, report);
+  if (hit.depth_mm <= tolerance) return;
+  int corrections = 0;
+  const auto done = [&] { report.corrections = corrections; };
+  // Work already spent stays counted when the position is planned again.
+  const auto replan = [&](const DropFound& drop) {
+    const PositionReport before = report;
+    report = plan_on_surface(xy, kind, work, drop);
+    report.drop_samples += before.drop_samples;
+    report.circular_samples += before.circular_samples;
+    report.evaluations += before.evaluations;
+    report.check_refined += before.check_refined;
+    if (exact) report.evaluations += touch_exact_surface(report.position, work.touch);
+  };
+  ToolPosition& pos = report.position;
+  if (exact) {
+    // On a surface that stands in for an exact one (a mesh's smooth model) the pose must touch the exact
+    // one: where the touch failed or fell short, the tool moves back along its axis by what was found.
+    for (int k = 0; k < kMaxLifts && hit.depth_mm > tolerance; ++k) {
+      ++corrections;
+      pos.tip += hit.depth_mm * pos.axis;
+      if (pos.tilt_deg == 0) pos.drop_z += hit.depth_mm;
+      pos.p1 = hit.point.p;
+      hit = interference(gap, pos, work, report);
+    }
+  } else {
+    // 1. The drop: the vertical tool at the drop height must clear the surface. A basin the drop left out
+    //    (it refines the lowest few) lifts it by the penetration found there, and the position is
+    //    planned again with the point found as its first contact.
+    for (int k = 0; k < kMaxRedrops; ++k) {
+      ToolPosition dropped = pos;
+      dropped.axis = Vec3(0, 0, 1);
+      dropped.tip = Vec3(xy.x(), xy.y(), pos.drop_z);
+      const PoseInterference d = interference(gap, dropped, work, report);
+      if (d.depth_mm <= tolerance) break;
+      ++corrections;
+      replan(DropFound{pos.drop_z + cutter.ri + d.depth_mm, d.point});
+      if (pos.kind != PositionKind::Cut || !pos.p1) return done();
+      hit = interference(gap, pos, work, report);
+      if (hit.depth_mm <= tolerance) return done();
+    }
+    // 2. The tilt: with the drop right every tilt between 0 and the first contact's is gouge-free, so
+    //    the largest clear one is found by halving; the point that stops it is the second contact.
+    const std::optional<PivotFrame> frame =
+        pos.p1 ? pivot_frame(cutter, pos.footprint, pos.drop_z + cutter.ri, *pos.p1) : std::nullopt;
+    if (hit.depth_mm > tolerance && pos.tilt_deg != 0 && frame) {
+      const auto tilted = [&](double beta) {
+        ToolPosition t = pos;
+        apply_tilt(cutter, *frame, beta, t);
+        t.tilt_deg = beta / kDeg;
+        return t;
+      };
+      const double planned = pos.tilt_deg * kDeg;
+      ToolPosition lo = tilted(0);
+      PoseInterference at_lo = interference(gap, lo, work, report);
+      if (at_lo.depth_mm <= tolerance) {
+        ++corrections;
+        double a = 0, b = planned;  // a clear, b not
+        SurfacePoint blocker = hit.point;
+        for (int k = 0; k < kMaxTiltHalvings && std::abs(b - a) > tilt_settle; ++k) {
+          const double mid = 0.5 * (a + b);
+          const ToolPosition t = tilted(mid);
+          const PoseInterference h = interference(gap, t, work, report);
+          if (h.depth_mm <= tolerance) {
+            a = mid, lo = t, at_lo = h;
+          } else {
+            b = mid, blocker = h.point;
+          }
+        }
+        pos = lo;
+        pos.p2.reset();
+        pos.p2_face = -1;
+        pos.status = ContactStatus::Blended;
+        // The point that stopped the turn, moved to where it comes closest to the tool: a second contact
+        // when it is separate from P and touches to the tolerance.
+        const ToolFrame at(cutter, pos);
+        const PointCost closeness = [&](const Vec3& x) { return -at.touch(cutter, x); };
+        const SurfacePoint q = surface.polish(
+            search_in_parameters(surface, blocker.face, blocker.param, closeness, step_stop_mm, kDropSettle).at,
+            closeness, step_stop_mm);
+        if ((q.p - *pos.p1).norm() >= kNearP && at.touch(cutter, q.p) >= -tolerance) {
+          pos.status = ContactStatus::TwoContacts;
+          pos.p2 = q.p;
+          if (surface.face_count() > 1) pos.p2_face = q.face;
+        }
+        hit = at_lo;
+      }
+    }
+  }
+  if (hit.depth_mm > tolerance) pos.status = ContactStatus::Interference;  // nothing cleared it: not cut
+  done();
+}
+
 ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
   const Impl& im = *impl_;
   std::ostringstream msg;
@@ -341,8 +471,9 @@ std::optional<double> Planner::axial_gap(const ToolPosition& pose) const {
   return -touch->shift;
 }
 
-PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work) const {
-  if (opt.strategy == PlanStrategy::FullGrid) return plan_full_grid(surface, index, cutter, opt, xy, kind, work.ids);
+PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind, Workspace& work,
+                                              const std::optional<DropFound>& found) const {
+  if (opt.strategy == PlanStrategy::FullGrid && !found) return plan_full_grid(surface, index, cutter, opt, xy, kind, work.ids);
   const SampleSet& samples = surface.samples();
   PositionReport report;
   ToolPosition& pos = report.position;
@@ -360,7 +491,8 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = drop_cost(samples.points[work.ids[k]]);
   double centre_z = -kInf;
   SurfacePoint p;
-  for (int start : starts(work, opt.starts_per_search)) {
+  if (found) centre_z = found->centre_z, p = found->p;
+  for (int start : found ? std::vector<int>{} : starts(work, opt.starts_per_search)) {
     SurfaceSearchResult r = search_across_edges(
         surface,
         search_in_parameters(surface, samples.face_of(start), samples.params[start], drop_cost, step_stop_mm, kDropSettle),
