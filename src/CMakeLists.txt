@@ -39,6 +39,7 @@ add_library(vcrf_core
   verify/motion.cpp
   motion/segment_refinement.cpp
   verify/penetration.cpp
+  verify/depth_bound.cpp
   verify/verifier.cpp
   verify/face_samples.cpp
   verify/report_format.cpp

@@ -23,6 +23,7 @@ add_executable(vcrf_tests
   planner/retilt_and_axial_gap_test.cpp
   planner/tool_body_test.cpp
   planner/final_check_test.cpp
+  verify/exhaustive_search_test.cpp
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp

@@ -17,11 +17,13 @@ namespace {
 
 constexpr const char* kUsage = R"(Usage: vcrf verify --toolpath FILE [--surface NAME|FILE] [--cutter torus|bullnose] [--ro MM] [--ri MM]
                    [--body-face MM] [--body-length MM] [--shank D,L] [--holder D,L]
-                   [--tolerance MM] [--sample-spacing MM] [--positions-only]
+                   [--tolerance MM] [--sample-spacing MM] [--bound-slack MM] [--positions-only]
                    [--simulate [--grid MM] [--sub-steps N] [--map FILE.csv] [--scallop MM]]
 
 Checks a toolpath (CSV or JSON) against the surface and the cutter solid, without the planner's ray
-code: dense sampling around each pose, refinement of the worst point, exact penetration depth.
+code: dense sampling around each pose, refinement of the worst point, exact penetration depth, and
+for a part of faces an exhaustive search that proves no point deeper than the one found plus
+--bound-slack (default a tenth of the tolerance) is left (docs/verifier.md, "Exhaustive search").
 Every cut position is checked, and p1 and p2 must lie on the surface and on the tool. The motion is
 checked too: every move between consecutive rows of one pass and every move to or from a link row
 (retract, rapid, approach), as planned: tip linear, axis interpolated linearly and renormalised,
@@ -108,6 +110,9 @@ int run_verify(const std::vector<std::string>& args) {
        "deviation from its smooth model, the gap a plan with --mesh-model smooth leaves (vcrf plan prints it)")
       ("sample-spacing", decimal_value(&opt.sample_spacing_mm),
        "spacing of the verifier's dense surface samples, mm")
+      ("bound-slack", decimal_value(&opt.depth_bound_slack_mm),
+       "parts of faces: the exhaustive search proves each position's depth to within this, mm (negative: a "
+       "tenth of --tolerance)")
       ("positions-only", "positions only, as before: do not check the motion between positions")
       ("simulate", "also simulate the machined surface: largest scallop and gouge between positions")
       ("grid", decimal_value(&sim.grid_mm), "--simulate: XY spacing of the height map, mm")

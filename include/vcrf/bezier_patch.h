@@ -40,6 +40,10 @@ class BezierPatch final : public Face {
   /// The longest control polygon along u and along v (an iso-curve is no longer than its control
   /// polygon, and each of its control points is a convex combination of the net's).
   [[nodiscard]] Vec2 iso_length_bound() const override;
+  /// S_uu is a Bézier patch with net m (m - 1) (P_{i+2,j} - 2 P_{i+1,j} + P_ij), S_uv one with net
+  /// m n (P_{i+1,j+1} - P_{i+1,j} - P_{i,j+1} + P_ij): each bounded by its largest control point. Zero
+  /// along a parameter of degree 1.
+  [[nodiscard]] std::optional<Vec3> second_derivative_bound() const override;
   [[nodiscard]] Box3 hull_box() const override { return control_box(); }
   [[nodiscard]] std::string_view kind() const override { return "bezier"; }
 

@@ -2,6 +2,7 @@
 // faces; a STEP face is a NURBS face with trimming loops (vcrf/part.h).
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 #include "vcrf/geometry.h"
@@ -36,6 +37,12 @@ class Face {
   [[nodiscard]] virtual Vec2 iso_length_bound() const {
     return speed_bound().cwiseProduct(param_hi() - param_lo());
   }
+
+  /// Upper bounds of |S_uu|, |S_uv| and |S_vv| over the whole rectangle (proved, not sampled), mm per
+  /// unit of parameter squared; none where the kind has no such bound. The verifier's exhaustive search
+  /// bounds the depth over a cell to second order with them (docs/verifier.md, "Exhaustive search"),
+  /// else to first order with speed_bound() alone.
+  [[nodiscard]] virtual std::optional<Vec3> second_derivative_bound() const { return std::nullopt; }
 
   /// A box that contains the whole face (the control net's box, by the convex hull property).
   [[nodiscard]] virtual Box3 hull_box() const = 0;

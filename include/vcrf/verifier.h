@@ -36,6 +36,11 @@ struct VerifyOptions {
   /// verifier's own samples (docs/cutters.md, "The tool body"); a part point deeper than tolerance_mm
   /// inside one fails the verdict.
   ToolBody body;
+  /// The exhaustive search of each position (docs/verifier.md, "Exhaustive search") discards a cell of a
+  /// face's parameters only when a proved bound shows that no point in it is deeper than the deepest
+  /// found plus this (mm); negative: a tenth of tolerance_mm. PositionCheck::depth_bound_mm is then
+  /// within it of the depth found, unless a position's cell budget ran out first.
+  double depth_bound_slack_mm = -1;
 };
 
 /// A row or a move where the tool's body, shank or holder meets the part.
@@ -59,11 +64,18 @@ struct PositionCheck {
   double max_penetration_mm = -std::numeric_limits<double>::infinity();
   Vec3 worst_point{0, 0, 0};                 ///< surface point of max penetration
   int worst_face = -1;                       ///< index into Part::faces() of worst_point; -1: a mesh, or none
+  /// Proved upper bound of the depth at this pose (parts of faces: the exhaustive search's; meshes: the
+  /// depth found, their search already being exact on every triangle it cannot rule out).
+  double depth_bound_mm = -std::numeric_limits<double>::infinity();
+  long long bound_cells = 0;                 ///< cells the exhaustive search bounded
   double p1_surface_mm = 0, p1_tool_mm = 0;  ///< distance of p1 to the surface / to the tool surface (0 if absent)
   double p2_surface_mm = 0, p2_tool_mm = 0;  ///< same for p2
   bool has_p1 = false, has_p2 = false;
   bool gouge = false;        ///< max_penetration_mm > tolerance
   bool contact_off = false;  ///< some given contact is farther than tolerance from the surface or the tool
+  /// No gouge found, but the exhaustive search's bound is above the tolerance (its cell budget ran out):
+  /// neither proved clear nor found gouging; fails the verdict.
+  bool undecided = false;
 };
 
 /// The verdict on one move: the planned motion between two consecutive rows (tip linear, axis nlerp,
@@ -94,12 +106,20 @@ struct VerifyReport {
   Vec3 worst_gouge_point{0, 0, 0};
   int worst_gouge_face = -1;  ///< index into Part::faces() (face_labels) of the worst gouge point; -1: none or a mesh
   double worst_contact_error_mm = 0;  ///< largest distance of a given contact to the surface or the tool
+  /// The exhaustive search (parts of faces): the largest of depth_bound_mm - max_penetration_mm over the
+  /// positions (how far the proof leaves a position's true depth above the one reported), the cells it
+  /// bounded, and the positions whose bound is above the tolerance while their depth found is not
+  /// (undecided: the budget ran out; never counted as passed).
+  double worst_bound_gap_mm = 0;
+  long long bound_cells = 0;
+  int undecided = 0;
+  bool second_order_bound = false;  ///< every face gave second-derivative bounds (else first order where not)
   int worst_contact_position = -1;
   int grid_u = 0, grid_v = 0;  ///< the first face's sample grid: grid_u x grid_v parameter samples
   int faces = 0;               ///< faces of the part (0: a mesh)
   long long samples = 0;       ///< samples over all faces (trimmed faces: inside the trim and along it)
   std::vector<std::string> face_labels;  ///< PartFace::label of each face, for naming where a gouge is
-  /// No gouge, no contact off and no body collision (positions and, if checked, motion), and some cut
+  /// No gouge, no undecided position, no contact off and no body collision (positions and, if checked, motion), and some cut
   /// position checked.
   bool passed = true;
   /// The toolpath has no cut row at all (empty, or only lifts and links): nothing to check, not passed.

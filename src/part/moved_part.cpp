@@ -25,6 +25,11 @@ class MovedFace final : public Face {
   }
   [[nodiscard]] Vec2 speed_bound() const override { return placement_.scale * face_->speed_bound(); }
   [[nodiscard]] Vec2 iso_length_bound() const override { return placement_.scale * face_->iso_length_bound(); }
+  [[nodiscard]] std::optional<Vec3> second_derivative_bound() const override {
+    const std::optional<Vec3> inner = face_->second_derivative_bound();
+    if (!inner) return std::nullopt;
+    return Vec3(placement_.scale * *inner);  // a rotation keeps lengths, the scale multiplies them
+  }
   [[nodiscard]] Box3 hull_box() const override {
     const Box3 inner = face_->hull_box();
     Box3 box;

@@ -142,6 +142,19 @@ Vec2 BezierPatch::speed_bound() const {
   return Vec2(degree_u() * along_u, degree_v() * along_v);
 }
 
+std::optional<Vec3> BezierPatch::second_derivative_bound() const {
+  double uu = 0, uv = 0, vv = 0;
+  const auto& P = [&](int i, int j) -> const Vec3& { return control_point(i, j); };
+  for (int i = 0; i < rows_; ++i)
+    for (int j = 0; j < cols_; ++j) {
+      if (i + 2 < rows_) uu = std::max(uu, (P(i + 2, j) - 2 * P(i + 1, j) + P(i, j)).norm());
+      if (j + 2 < cols_) vv = std::max(vv, (P(i, j + 2) - 2 * P(i, j + 1) + P(i, j)).norm());
+      if (i + 1 < rows_ && j + 1 < cols_) uv = std::max(uv, (P(i + 1, j + 1) - P(i + 1, j) - P(i, j + 1) + P(i, j)).norm());
+    }
+  const double m = degree_u(), n = degree_v();
+  return Vec3(m * (m - 1) * uu, m * n * uv, n * (n - 1) * vv);
+}
+
 Vec2 BezierPatch::iso_length_bound() const {
   const auto longest = [&](bool along_u) {
     const int outer = along_u ? cols_ : rows_, inner = along_u ? rows_ : cols_;

@@ -24,6 +24,8 @@ static void check_options(const VerifyOptions& options) {
     throw InputError("verify tolerance must be a finite number >= 0 mm, got " + std::to_string(options.tolerance_mm));
   if (!std::isfinite(options.contact_tolerance_mm))
     throw InputError("verify contact tolerance must be a finite number of mm (negative: the gouge tolerance)");
+  if (!std::isfinite(options.depth_bound_slack_mm))
+    throw InputError("verify depth-bound slack must be a finite number of mm (negative: a tenth of the tolerance)");
   if (!std::isfinite(options.sample_spacing_mm) || options.sample_spacing_mm <= 0)
     throw InputError("verify sample spacing must be a finite number > 0 mm, got " +
                      std::to_string(options.sample_spacing_mm));
@@ -58,6 +60,10 @@ void add_to_report(const PositionCheck& c, VerifyReport& report) {
   report.with_p2 += c.has_p2 ? 1 : 0;
   report.gouging += c.gouge ? 1 : 0;
   report.contacts_off += c.contact_off ? 1 : 0;
+  report.undecided += c.undecided ? 1 : 0;
+  report.bound_cells += c.bound_cells;
+  if (c.max_penetration_mm > -kInf && c.depth_bound_mm > -kInf)
+    report.worst_bound_gap_mm = std::max(report.worst_bound_gap_mm, c.depth_bound_mm - c.max_penetration_mm);
   if (c.max_penetration_mm > report.worst_gouge_mm) {
     report.worst_gouge_mm = c.max_penetration_mm;
     report.worst_gouge_position = c.position;
@@ -75,6 +81,7 @@ void settle_verdict(const ToolPosition& pos, const VerifyOptions& options, Posit
   const double tolerance_mm = options.tolerance_mm;
   const double contact_mm = options.contact_tolerance_mm >= 0 ? options.contact_tolerance_mm : tolerance_mm;
   c.gouge = c.max_penetration_mm > tolerance_mm;
+  c.undecided = !c.gouge && c.depth_bound_mm > tolerance_mm;
   c.has_p1 = pos.p1.has_value();
   c.has_p2 = pos.p2.has_value();
   c.contact_off = std::max({c.p1_surface_mm, c.p1_tool_mm, c.p2_surface_mm, c.p2_tool_mm}) > contact_mm;
@@ -93,7 +100,7 @@ void add_move_to_report(const MoveCheck& move, VerifyReport& report) {
 
 void settle_report(VerifyReport& report) {
   report.nothing_to_check = report.cut_positions == 0;
-  report.passed = !report.nothing_to_check && report.gouging == 0 && report.contacts_off == 0 &&
+  report.passed = !report.nothing_to_check && report.gouging == 0 && report.undecided == 0 && report.contacts_off == 0 &&
                   report.moves_gouging == 0;
 }
 

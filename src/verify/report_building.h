@@ -2,6 +2,7 @@
 // position's and one move's verdict to the report, so that format_verify_report reads both reports alike.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,14 @@
 #include "verify/motion.h"
 
 namespace vcrf::verify {
+
+/// The exhaustive search's slack (VerifyOptions::depth_bound_slack_mm; negative: a tenth of the tolerance),
+/// at least 1e-7 mm: a zero slack would halve cells around a touching contact down to rounding.
+[[nodiscard]] inline double depth_bound_slack(const VerifyOptions& options) {
+  constexpr double kDefaultFraction = 0.1, kSmallest = 1e-7;
+  return std::max(kSmallest, options.depth_bound_slack_mm >= 0 ? options.depth_bound_slack_mm
+                                                                : kDefaultFraction * options.tolerance_mm);
+}
 
 /// "(x, y, z)" for messages.
 [[nodiscard]] std::string describe(const Vec3& p);

@@ -155,6 +155,12 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
   else
     out << mm(report.worst_gouge_mm) << " at " << name_position(report, report.worst_gouge_position) << ", point "
         << verify::describe(report.worst_gouge_point) << on_face(report, report.worst_gouge_face) << "\n";
+  if (report.faces > 0 && report.checked > 0) {
+    const double slack = verify::depth_bound_slack(options);
+    out << "  bound: exhaustive search (" << (report.second_order_bound ? "second" : "first") << "-order cell bounds, slack "
+        << mm(slack) << ", " << with_thousands(report.bound_cells) << " cells): every true depth within "
+        << mm(report.worst_bound_gap_mm) << " above the depth found; " << report.undecided << " undecided\n";
+  }
   out << "  contacts off: " << report.contacts_off << "; worst contact error ";
   if (report.worst_contact_position < 0)
     out << "none (no contacts given)\n";

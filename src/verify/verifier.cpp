@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "verify/body_check.h"
+#include "verify/depth_bound.h"
 #include "verify/face_samples.h"
 #include "verify/motion.h"
 #include "verify/penetration.h"
@@ -35,6 +36,13 @@ constexpr int kMaxSearchEvaluations = 20000;    // safety stop of one pattern se
 constexpr int kMotionRefinedMaxima = 2;
 constexpr double kMotionParamStep = 1e-7;
 constexpr double kShellSlackMm = 0.5;           // motion: samples re-sorted when the cutter moved this far
+// The exhaustive search of a position (docs/verifier.md, "Exhaustive search").
+constexpr long long kMaxBoundCells = 400000;     // cells bounded per position before it gives up (undecided)
+constexpr int kMaxBoundLevel = 40;               // halvings of a cell (far below rounding of any parameter)
+/// Cells start on the samples within reach plus this many sample coverages: a cell holding a point within
+/// reach has its centre within a coverage of it, and a trimmed face's cells around its edge samples lie
+/// within 1.5 grid cells more.
+constexpr double kBoundGatherCoverages = 2.5;
 
 using verify::FaceGrid;
 using verify::FaceSample;
@@ -123,9 +131,15 @@ class PositionVerifier {
         samples_(part, options.sample_spacing_mm, verify::cutter_reach(cutter) / 2) {
     depths_.reserve(4096);
     nearest_.resize(part.faces().size());
+    for (const PartFace& f : part.faces())
+      bounds_.push_back(verify::FaceBounds{f.surface->speed_bound(), f.surface->second_derivative_bound()});
   }
 
   [[nodiscard]] const FaceSamples& samples() const { return samples_; }
+  /// Whether every face gives second-derivative bounds (the exhaustive search's second-order bound).
+  [[nodiscard]] bool second_order() const {
+    return std::all_of(bounds_.begin(), bounds_.end(), [](const verify::FaceBounds& b) { return b.second.has_value(); });
+  }
 
   PositionCheck check(const ToolPosition& pos, int position) {
     PositionCheck out;
@@ -133,7 +147,8 @@ class PositionVerifier {
     out.pass = pos.pass;
     out.index = pos.index;
     const Vec3 centre = pos.tip + cutter_.ri * pos.axis;
-    const verify::PoseDepth deepest = find_deepest_point(centre, pos.axis);
+    verify::PoseDepth deepest = find_deepest_point(centre, pos.axis);
+    bound_deepest(centre, pos.axis, deepest, out);
     out.max_penetration_mm = deepest.depth;
     out.worst_point = deepest.point;
     out.worst_face = deepest.face;
@@ -246,6 +261,133 @@ class PositionVerifier {
     return out;
   }
 
+  /// A cell [lo, hi] of face `face`'s normalised parameters with a point c in it of known depth.
+  struct Cell {
+    int face;
+    Vec2 lo, hi, c;
+    double depth;
+    int level;
+  };
+
+  /// Whether a cell of a trimmed face lies wholly outside its trim: its point c is outside and no
+  /// trimming edge meets the cell (so no part of the trim, holes included, is inside it).
+  [[nodiscard]] bool outside_trim(const Cell& cell) const {
+    if (inside(cell.face, cell.c)) return false;
+    const FaceGrid& g = samples_.grid(cell.face);
+    const Vec2 lo = g.parameter(cell.lo), hi = g.parameter(cell.hi);
+    for (const ParamLoop& loop : part_.faces()[cell.face].trim)
+      for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++)
+        if (segment_meets_box(loop[j], loop[i], lo, hi)) return false;
+    return true;
+  }
+  /// Liang-Barsky: whether the segment a -> b meets the box [lo, hi].
+  static bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+    double s0 = 0, s1 = 1;
+    const Vec2 d = b - a;
+    for (int k = 0; k < 2; ++k) {
+      if (d[k] == 0) {
+        if (a[k] < lo[k] || a[k] > hi[k]) return false;
+        continue;
+      }
+      double r0 = (lo[k] - a[k]) / d[k], r1 = (hi[k] - a[k]) / d[k];
+      if (r0 > r1) std::swap(r0, r1);
+      s0 = std::max(s0, r0), s1 = std::min(s1, r1);
+      if (s0 > s1) return false;
+    }
+    return true;
+  }
+
+  /// The exhaustive search (docs/verifier.md, "Exhaustive search"): the parameter domain around the
+  /// samples within reach is cut into cells, one per grid sample (a trimmed face: also the grid cells
+  /// around its samples, inside the trim or not), and every cell is halved until a proved bound
+  /// (verify/depth_bound.h) shows no point in it deeper than the deepest found plus the slack. Points
+  /// evaluated on the way that lie in the face (inside its trim) and within reach improve `best`.
+  /// Records the bound proved and the cells bounded in `out`.
+  void bound_deepest(const Vec3& centre, const Vec3& axis, verify::PoseDepth& best, PositionCheck& out) {
+    const double slack = verify::depth_bound_slack(options_);
+    const double reach = verify::cutter_reach(cutter_);
+    cells_.clear();
+    keys_.clear();
+    const auto consider = [&](int f, const Vec2& t, const Vec3& p, double depth) {
+      if (depth > best.depth && (p - centre).norm() <= reach && inside(f, t)) best = verify::PoseDepth{depth, p, f};
+    };
+    // The cell of grid point (a, b) of face f; `sample`: its point, where it is a sample.
+    const auto grid_cell = [&](int f, long long a, long long b, const Vec3* sample) {
+      const FaceGrid& g = samples_.grid(f);
+      const Vec2 step = g.t_step();
+      const Vec2 c(static_cast<double>(a) / g.steps_u, static_cast<double>(b) / g.steps_v);
+      const Vec3 p = sample ? *sample : point_at(f, c);
+      const double depth = verify::penetration_depth(cutter_, centre, axis, p);
+      cells_.push_back(Cell{f, (c - 0.5 * step).cwiseMax(0.0), (c + 0.5 * step).cwiseMin(1.0), c, depth, 0});
+      consider(f, c, p, depth);
+    };
+    samples_.for_each_within(Vec2(centre.x(), centre.y()), reach + kBoundGatherCoverages * samples_.coverage_mm(),
+                             [&](const FaceSample& s) {
+                               const FaceGrid& g = samples_.grid(s.face);
+                               const long long a = std::llround(s.t.x() * g.steps_u), b = std::llround(s.t.y() * g.steps_v);
+                               if (!g.trimmed) {
+                                 grid_cell(s.face, a, b, &s.p);
+                                 return;
+                               }
+                               for (long long da = -1; da <= 1; ++da)
+                                 for (long long db = -1; db <= 1; ++db) {
+                                   const long long ga = a + da, gb = b + db;
+                                   if (ga < 0 || gb < 0 || ga > g.steps_u || gb > g.steps_v) continue;
+                                   keys_.push_back((static_cast<long long>(s.face) << 48) | (ga << 24) | gb);
+                                 }
+                             });
+    std::sort(keys_.begin(), keys_.end());
+    keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+    for (const long long key : keys_)
+      grid_cell(static_cast<int>(key >> 48), (key >> 24) & 0xffffff, key & 0xffffff, nullptr);
+    double proved = best.depth;  // the largest bound of a cell discarded, or of one left when the budget ran out
+    long long bounded = 0;
+    // A cell is discarded once it cannot hold a point deeper than the deepest found plus the slack; while
+    // the deepest found is within the tolerance and that would reach past it, only once it cannot hold a
+    // gouge at all (so that the verdict is proved either way).
+    const double tolerance = options_.tolerance_mm;
+    const auto threshold = [&] {
+      return best.depth <= tolerance && best.depth + slack > tolerance ? tolerance : best.depth + slack;
+    };
+    while (!cells_.empty()) {
+      const Cell cell = cells_.back();
+      cells_.pop_back();
+      ++bounded;
+      const FaceGrid& g = samples_.grid(cell.face);
+      const verify::FaceBounds& fb = bounds_[cell.face];
+      const Vec2 range = g.hi - g.lo;
+      const Vec2 reach_uv = (cell.hi - cell.c).cwiseMax(cell.c - cell.lo).cwiseProduct(range);
+      double bound = verify::first_order_bound(cell.depth, reach_uv, fb);
+      if (bound > threshold() && fb.second) {
+        const Vec2 uv = g.parameter(cell.c);
+        const SurfaceJet jet = part_.faces()[cell.face].surface->jet(uv);
+        const verify::CorePoint core = verify::core_point(cutter_, centre, axis, jet.p);
+        bound = std::min(bound, verify::second_order_bound(cutter_, core, jet, reach_uv, fb));
+      }
+      if (bound <= threshold() || (g.trimmed && outside_trim(cell))) {
+        if (bound <= threshold()) proved = std::max(proved, bound);
+        continue;
+      }
+      if (bounded >= kMaxBoundCells || cell.level >= kMaxBoundLevel) {
+        proved = std::max(proved, bound);  // given up: the bound stays as it is
+        continue;
+      }
+      const Vec2 mid = 0.5 * (cell.lo + cell.hi);
+      for (int q = 0; q < 4; ++q) {
+        Cell child{cell.face, cell.lo, cell.hi, Vec2::Zero(), 0, cell.level + 1};
+        (q & 1 ? child.lo : child.hi).x() = mid.x();
+        (q & 2 ? child.lo : child.hi).y() = mid.y();
+        child.c = 0.5 * (child.lo + child.hi);
+        const Vec3 p = point_at(cell.face, child.c);
+        child.depth = verify::penetration_depth(cutter_, centre, axis, p);
+        consider(cell.face, child.c, p, child.depth);
+        cells_.push_back(child);
+      }
+    }
+    out.depth_bound_mm = std::max(proved, best.depth);
+    out.bound_cells = bounded;
+  }
+
   void measure_contact(const Vec3& p, const Vec3& centre, const Vec3& axis, double& to_surface, double& to_tool) {
     to_surface = distance_to_surface(p);
     to_tool = verify::distance_to_tool_surface(cutter_, centre, axis, p);
@@ -294,6 +436,9 @@ class PositionVerifier {
   const VerifyOptions& options_;
   FaceSamples samples_;
   std::vector<DepthAtSample> depths_;  // reused for every position
+  std::vector<verify::FaceBounds> bounds_;  // per face, for the exhaustive search
+  std::vector<Cell> cells_;                 // the exhaustive search's stack, reused
+  std::vector<long long> keys_;             // grid cells of trimmed faces: (face, a, b), deduplicated
   std::vector<Nearest> nearest_;       // per face, reused for every contact
   MotionShell shell_;                  // for the poses of the motion
 };
@@ -321,6 +466,7 @@ VerifyReport verify_faces(const Toolpath& path, const Part& part, const Cutter& 
   report.samples = static_cast<long long>(samples.samples().size());
   report.grid_u = samples.grid(0).steps_u + 1;
   report.grid_v = samples.grid(0).steps_v + 1;
+  report.second_order_bound = verifier.second_order();
   for (const PartFace& f : part.faces()) report.face_labels.push_back(f.label);
   verify::check_toolpath(
       path, cutter, options, part_top_z(part, samples),
