@@ -55,6 +55,9 @@ constexpr PolarGrid kPolarRough{12, 48, 4};
 /// spacings of touching (src/planner/pose_interference.h): a basin's peak rising more than that above its
 /// best sample would need a slope above 1 in the tool's frame.
 constexpr double kCheckBandSpacings = 1.0;
+/// Its refinements stop once steps move less than this fraction of the drop tolerance (its question is
+/// only whether anything is deeper than that tolerance).
+constexpr double kCheckStopFraction = 0.1;
 /// Re-drops the final check may make at one position (each lifts the tool onto the deepest point found).
 constexpr int kMaxRedrops = 4;
 /// Halvings of the tilt when the final check turns a pose back to a lower tilt.
@@ -137,7 +140,7 @@ struct Planner::Impl {
   PoseInterference interference(const ExactSurface& s, const ToolPosition& pose, Workspace& work,
                                 PositionReport& report) const {
     const PoseInterference hit = pose_interference(s, cutter, pose, kCheckBandSpacings * s.surface.samples().spacing_mm,
-                                                   step_stop_mm, work.check);
+                                                   kCheckStopFraction * opt.drop_tolerance_mm, work.check);
     report.check_refined += hit.refined;
     report.evaluations += hit.evaluations;
     return hit;

@@ -9,8 +9,13 @@ namespace vcrf {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// The parameter search runs until its moves gain less than this (mm of axial clearance), as the drop's.
-constexpr double kCheckSettle = 1e-13;
+/// The parameter search runs until its moves gain less than this fraction of its stop (the check only
+/// asks whether a point is deeper than the tolerance, the stop a tenth of it).
+constexpr double kSettleFraction = 0.1;
+/// A local maximum is refined when its clearance is within this many times the steepest fall from it
+/// to a neighbouring sample (4 times what a quadratic peak between samples can rise), plus the floor.
+constexpr double kFallFactor = 1.0;
+constexpr double kFallFloorMm = 1e-6;
 /// Around each refined maximum, every element of the surface within this many sample spacings is
 /// examined (lowest_near; on a mesh the facets whose insides can hold a higher point than the samples).
 constexpr double kAroundSpacings = 1.5;
@@ -49,11 +54,19 @@ PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutt
       return c < scratch.by_sample[j] || (c == scratch.by_sample[j] && id < j);
     });
     if (!lowest) continue;
+    // How far the peak of the basin can rise above its best sample, judged by the samples around it:
+    // for a quadratic peak between samples at most a quarter of the steepest fall to a neighbour (the
+    // neighbour beyond it lies at least twice as far from the peak); steeper or narrower peaks fall
+    // faster. A basin clear by more than that fall is not refined.
+    double fall = 0;
+    for (const int j : nb)
+      if (std::isfinite(scratch.by_sample[j])) fall = std::max(fall, scratch.by_sample[j] - c);
+    if (c > kFallFactor * fall + kFallFloorMm && nb.size() > 0) continue;
     ++out.refined;
     const SurfacePoint sample{samples.points[id], samples.params[id], false, samples.face_of(id)};
     const SurfaceSearchResult r = search_across_edges(
-        exact.surface, search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, kCheckSettle),
-        cost, stop_mm, kCheckSettle);
+        exact.surface, search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, kSettleFraction * stop_mm),
+        cost, stop_mm, kSettleFraction * stop_mm);
     const SurfacePoint from = r.value < c ? r.at : sample;
     const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm);
     const double depth = std::max(frame.touch(cutter, at.p), frame.touch(cutter, from.p));

@@ -5,9 +5,11 @@
 // 1. Every sample within reach of the tool (all of the tool lies within Ro + Ri of its centre, so within
 //    that horizontal distance) gets its signed axial clearance to the tool in closed form
 //    (ToolFrame::touch: how far the tool must move back along its axis to clear it; > 0 inside).
-// 2. Every discrete local maximum of it within `band_mm` of touching is refined on the exact surface: a
-//    search in its face's parameters (Newton, as the drop's), then on the surface's own elements
-//    (lowest_near: every facet near it on a mesh).
+// 2. Every discrete local maximum of it within `band_mm` of touching, and clear by no more than the
+//    steepest fall from it to a neighbouring sample (a peak between samples rises above the best of them
+//    by at most a quarter of that where it is quadratic), is refined on the exact surface: a search in
+//    its face's parameters (Newton, as the drop's), then on the surface's own elements (lowest_near:
+//    every facet near it on a mesh).
 //
 // The band is what a basin's peak can rise above its best sample: a basin whose samples all lie more
 // than the band clear of the tool would need a slope above band / spacing in the tool's frame between
@@ -39,7 +41,8 @@ struct PoseCheckScratch {
 };
 
 /// The deepest point of `exact` inside the tool at `pose` along its axis, from the samples within reach
-/// and the refinement of every local maximum within band_mm of touching (see above). Thread-safe with
+/// and the refinement of every local maximum within band_mm of touching (see above) until its steps move
+/// less than stop_mm on the surface. Thread-safe with
 /// scratch of its own.
 [[nodiscard]] PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutter,
                                                  const ToolPosition& pose, double band_mm, double stop_mm,
