@@ -113,7 +113,7 @@ struct VerifyReport {
   double worst_bound_gap_mm = 0;
   long long bound_cells = 0;
   int undecided = 0;
-  bool second_order_bound = false;  ///< every face gave second-derivative bounds (else first order where not)
+  bool second_order_bound = false;  ///< every face gave second-derivative bounds: the exhaustive search ran (else not proved)
   int worst_contact_position = -1;
   int grid_u = 0, grid_v = 0;  ///< the first face's sample grid: grid_u x grid_v parameter samples
   int faces = 0;               ///< faces of the part (0: a mesh)

@@ -155,7 +155,10 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
   else
     out << mm(report.worst_gouge_mm) << " at " << name_position(report, report.worst_gouge_position) << ", point "
         << verify::describe(report.worst_gouge_point) << on_face(report, report.worst_gouge_face) << "\n";
-  if (report.faces > 0 && report.checked > 0) {
+  if (report.faces > 0 && report.checked > 0 && !report.second_order_bound)
+    out << "  bound: not proved (a face without second-derivative bounds, e.g. NURBS: the deepest samples "
+           "refined only)\n";
+  if (report.faces > 0 && report.checked > 0 && report.second_order_bound) {
     const double slack = verify::depth_bound_slack(options);
     out << "  bound: exhaustive search (" << (report.second_order_bound ? "second" : "first") << "-order cell bounds, slack "
         << mm(slack) << ", " << with_thousands(report.bound_cells) << " cells): every true depth within "

@@ -133,13 +133,12 @@ class PositionVerifier {
     nearest_.resize(part.faces().size());
     for (const PartFace& f : part.faces())
       bounds_.push_back(verify::FaceBounds{f.surface->speed_bound(), f.surface->second_derivative_bound()});
+    second_order_ = std::all_of(bounds_.begin(), bounds_.end(), [](const verify::FaceBounds& b) { return b.second.has_value(); });
   }
 
   [[nodiscard]] const FaceSamples& samples() const { return samples_; }
   /// Whether every face gives second-derivative bounds (the exhaustive search's second-order bound).
-  [[nodiscard]] bool second_order() const {
-    return std::all_of(bounds_.begin(), bounds_.end(), [](const verify::FaceBounds& b) { return b.second.has_value(); });
-  }
+  [[nodiscard]] bool second_order() const { return second_order_; }
 
   PositionCheck check(const ToolPosition& pos, int position) {
     PositionCheck out;
@@ -148,7 +147,7 @@ class PositionVerifier {
     out.index = pos.index;
     const Vec3 centre = pos.tip + cutter_.ri * pos.axis;
     verify::PoseDepth deepest = find_deepest_point(centre, pos.axis);
-    bound_deepest(centre, pos.axis, deepest, out);
+    if (second_order_) bound_deepest(centre, pos.axis, deepest, out);
     out.max_penetration_mm = deepest.depth;
     out.worst_point = deepest.point;
     out.worst_face = deepest.face;
@@ -223,13 +222,21 @@ class PositionVerifier {
 
   /// Depth of the samples within reach (every point of the cutter lies within Ro + Ri of C, so within
   /// that horizontal distance), then a pattern search from the deepest few.
+  /// The samples are gathered a little beyond reach, for the exhaustive search's cells (bound_deepest);
+  /// with none within reach there is no surface in reach.
   verify::PoseDepth find_deepest_point(const Vec3& centre, const Vec3& axis) {
     depths_.clear();
     const std::vector<FaceSample>& samples = samples_.samples();
-    samples_.for_each_within(Vec2(centre.x(), centre.y()), verify::cutter_reach(cutter_), [&](const FaceSample& s) {
-      depths_.push_back(DepthAtSample{verify::penetration_depth(cutter_, centre, axis, s.p),
-                                      static_cast<int>(&s - samples.data())});
-    });
+    const double reach = verify::cutter_reach(cutter_);
+    bool any_in_reach = false;
+    samples_.for_each_within(Vec2(centre.x(), centre.y()), reach + kBoundGatherCoverages * samples_.coverage_mm(),
+                             [&](const FaceSample& s) {
+                               const double dx = s.p.x() - centre.x(), dy = s.p.y() - centre.y();
+                               any_in_reach = any_in_reach || dx * dx + dy * dy <= reach * reach;
+                               depths_.push_back(DepthAtSample{verify::penetration_depth(cutter_, centre, axis, s.p),
+                                                               static_cast<int>(&s - samples.data())});
+                             });
+    if (!any_in_reach) depths_.clear();
     return refine_deepest(centre, axis, kRefinedMaxima, kDepthParamStep);
   }
 
@@ -311,35 +318,36 @@ class PositionVerifier {
     const auto consider = [&](int f, const Vec2& t, const Vec3& p, double depth) {
       if (depth > best.depth && (p - centre).norm() <= reach && inside(f, t)) best = verify::PoseDepth{depth, p, f};
     };
-    // The cell of grid point (a, b) of face f; `sample`: its point, where it is a sample.
-    const auto grid_cell = [&](int f, long long a, long long b, const Vec3* sample) {
+    // The cell of grid point (a, b) of face f; `sample`: its point and depth, where it is a sample.
+    const auto grid_cell = [&](int f, long long a, long long b, const Vec3* sample, double sample_depth) {
       const FaceGrid& g = samples_.grid(f);
       const Vec2 step = g.t_step();
       const Vec2 c(static_cast<double>(a) / g.steps_u, static_cast<double>(b) / g.steps_v);
       const Vec3 p = sample ? *sample : point_at(f, c);
-      const double depth = verify::penetration_depth(cutter_, centre, axis, p);
+      const double depth = sample ? sample_depth : verify::penetration_depth(cutter_, centre, axis, p);
       cells_.push_back(Cell{f, (c - 0.5 * step).cwiseMax(0.0), (c + 0.5 * step).cwiseMin(1.0), c, depth, 0});
       consider(f, c, p, depth);
     };
-    samples_.for_each_within(Vec2(centre.x(), centre.y()), reach + kBoundGatherCoverages * samples_.coverage_mm(),
-                             [&](const FaceSample& s) {
-                               const FaceGrid& g = samples_.grid(s.face);
-                               const long long a = std::llround(s.t.x() * g.steps_u), b = std::llround(s.t.y() * g.steps_v);
-                               if (!g.trimmed) {
-                                 grid_cell(s.face, a, b, &s.p);
-                                 return;
-                               }
-                               for (long long da = -1; da <= 1; ++da)
-                                 for (long long db = -1; db <= 1; ++db) {
-                                   const long long ga = a + da, gb = b + db;
-                                   if (ga < 0 || gb < 0 || ga > g.steps_u || gb > g.steps_v) continue;
-                                   keys_.push_back((static_cast<long long>(s.face) << 48) | (ga << 24) | gb);
-                                 }
-                             });
+    // The samples find_deepest_point gathered (within reach plus the margin), with their depths.
+    for (const DepthAtSample& d : depths_) {
+      const FaceSample& s = samples_.samples()[d.sample];
+      const FaceGrid& g = samples_.grid(s.face);
+      const long long a = std::llround(s.t.x() * g.steps_u), b = std::llround(s.t.y() * g.steps_v);
+      if (!g.trimmed) {
+        grid_cell(s.face, a, b, &s.p, d.depth);
+        continue;
+      }
+      for (long long da = -1; da <= 1; ++da)
+        for (long long db = -1; db <= 1; ++db) {
+          const long long ga = a + da, gb = b + db;
+          if (ga < 0 || gb < 0 || ga > g.steps_u || gb > g.steps_v) continue;
+          keys_.push_back((static_cast<long long>(s.face) << 48) | (ga << 24) | gb);
+        }
+    }
     std::sort(keys_.begin(), keys_.end());
     keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
     for (const long long key : keys_)
-      grid_cell(static_cast<int>(key >> 48), (key >> 24) & 0xffffff, key & 0xffffff, nullptr);
+      grid_cell(static_cast<int>(key >> 48), (key >> 24) & 0xffffff, key & 0xffffff, nullptr, 0);
     double proved = best.depth;  // the largest bound of a cell discarded, or of one left when the budget ran out
     long long bounded = 0;
     // A cell is discarded once it cannot hold a point deeper than the deepest found plus the slack; while
@@ -437,6 +445,7 @@ class PositionVerifier {
   FaceSamples samples_;
   std::vector<DepthAtSample> depths_;  // reused for every position
   std::vector<verify::FaceBounds> bounds_;  // per face, for the exhaustive search
+  bool second_order_ = false;               // every face has second-derivative bounds: the search runs
   std::vector<Cell> cells_;                 // the exhaustive search's stack, reused
   std::vector<long long> keys_;             // grid cells of trimmed faces: (face, a, b), deduplicated
   std::vector<Nearest> nearest_;       // per face, reused for every contact
