@@ -318,6 +318,15 @@ class PositionVerifier {
     const auto consider = [&](int f, const Vec2& t, const Vec3& p, double depth) {
       if (depth > best.depth && (p - centre).norm() <= reach && inside(f, t)) best = verify::PoseDepth{depth, p, f};
     };
+    double proved = best.depth;  // the largest bound of a cell discarded, or of one left when the budget ran out
+    long long bounded = 0;
+    // A cell is discarded once it cannot hold a point deeper than the deepest found plus the slack; while
+    // the deepest found is within the tolerance and that would reach past it, only once it cannot hold a
+    // gouge at all (so that the verdict is proved either way).
+    const double tolerance = options_.tolerance_mm;
+    const auto threshold = [&] {
+      return best.depth <= tolerance && best.depth + slack > tolerance ? tolerance : best.depth + slack;
+    };
     // The cell of grid point (a, b) of face f; `sample`: its point and depth, where it is a sample.
     const auto grid_cell = [&](int f, long long a, long long b, const Vec3* sample, double sample_depth) {
       const FaceGrid& g = samples_.grid(f);
@@ -325,8 +334,17 @@ class PositionVerifier {
       const Vec2 c(static_cast<double>(a) / g.steps_u, static_cast<double>(b) / g.steps_v);
       const Vec3 p = sample ? *sample : point_at(f, c);
       const double depth = sample ? sample_depth : verify::penetration_depth(cutter_, centre, axis, p);
-      cells_.push_back(Cell{f, (c - 0.5 * step).cwiseMax(0.0), (c + 0.5 * step).cwiseMin(1.0), c, depth, 0});
+      const Cell cell{f, (c - 0.5 * step).cwiseMax(0.0), (c + 0.5 * step).cwiseMin(1.0), c, depth, 0};
       consider(f, c, p, depth);
+      // Most cells are ruled out by the first-order bound at once: they never reach the stack.
+      const double bound = verify::first_order_bound(
+          depth, (cell.hi - c).cwiseMax(c - cell.lo).cwiseProduct(g.hi - g.lo), bounds_[f]);
+      if (bound <= threshold()) {
+        proved = std::max(proved, bound);
+        ++bounded;
+        return;
+      }
+      cells_.push_back(cell);
     };
     // The samples find_deepest_point gathered (within reach plus the margin), with their depths.
     for (const DepthAtSample& d : depths_) {
@@ -348,15 +366,6 @@ class PositionVerifier {
     keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
     for (const long long key : keys_)
       grid_cell(static_cast<int>(key >> 48), (key >> 24) & 0xffffff, key & 0xffffff, nullptr, 0);
-    double proved = best.depth;  // the largest bound of a cell discarded, or of one left when the budget ran out
-    long long bounded = 0;
-    // A cell is discarded once it cannot hold a point deeper than the deepest found plus the slack; while
-    // the deepest found is within the tolerance and that would reach past it, only once it cannot hold a
-    // gouge at all (so that the verdict is proved either way).
-    const double tolerance = options_.tolerance_mm;
-    const auto threshold = [&] {
-      return best.depth <= tolerance && best.depth + slack > tolerance ? tolerance : best.depth + slack;
-    };
     while (!cells_.empty()) {
       const Cell cell = cells_.back();
       cells_.pop_back();
