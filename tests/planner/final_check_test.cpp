@@ -1,7 +1,8 @@
 // The planner's final interference check (src/planner/pose_interference.h; docs/method.md, "Final
 // interference check"): it measures a deliberately sunk or over-tilted pose to the closed form, and a
 // basin the drop leaves out (one refined basin, a narrow bump between samples) becomes a corrected pose
-// that the independent verifier passes, where the unchecked plan gouges.
+// that the independent verifier passes, where the unchecked plan gouges; so does a turn past a second
+// contact the circular rays' search left out (a narrow bump between samples).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -117,6 +118,36 @@ TEST(FinalCheck, ABasinTheDropLeftOutIsReDroppedAndVerifies) {
   const PositionReport plain = Planner(*surface, kTorus).plan_position(Vec2(0, 0));
   EXPECT_EQ(plain.corrections, 0);
   EXPECT_NEAR(plain.position.drop_z, checked.positions[0].drop_z, 1e-6);
+}
+
+TEST(FinalCheck, ATurnPastAMissedSecondContactIsTurnedBackAndVerifies) {
+  // P on bump A under the ring at +x; a narrow bump C under the far side, between samples. Turning
+  // positive lowers the far side: with one start per search the circular rays' search misses C's
+  // basin and turns the tool into it; the check turns it back to where C stops it.
+  const Part part = test::part_of_face(std::make_shared<test::BumpField>(
+      Vec2(-12, -10), Vec2(10, 10), std::vector<test::Bump>{{Vec2(6.5, 0), 1.0, 0.8}, {Vec2(-8.75, 0.25), 0.9, 0.3}},
+      6.0));
+  const std::unique_ptr<PartSurface> surface = planner_surface(part, 3.0);
+  PlanOptions checked;
+  checked.starts_per_search = 1;
+  checked.sense = TiltSense::Positive;
+  PlanOptions unchecked = checked;
+  unchecked.check_poses = false;
+  Toolpath over, back;
+  over.positions.push_back(Planner(*surface, kTorus, unchecked).plan_position(Vec2(0, 0)).position);
+  const PositionReport r = Planner(*surface, kTorus, checked).plan_position(Vec2(0, 0));
+  back.positions.push_back(r.position);
+  const VerifyReport before = verify_toolpath(over, part, kTorus, positions_only());
+  const VerifyReport after = verify_toolpath(back, part, kTorus, positions_only());
+  EXPECT_GT(before.worst_gouge_mm, 0.1) << "without the check the tool turns into C";
+  EXPECT_GT(r.corrections, 0);
+  EXPECT_LT(r.position.tilt_deg, over.positions[0].tilt_deg - 0.5) << "turned back";
+  EXPECT_GT(r.position.tilt_deg, 0);
+  ASSERT_EQ(r.position.status, ContactStatus::TwoContacts) << "C is the second contact";
+  ASSERT_TRUE(r.position.p2);
+  EXPECT_LT((r.position.p2->head<2>() - Vec2(-8.75, 0.25)).norm(), 1.0) << "on C";
+  EXPECT_TRUE(after.passed) << format_verify_report(after, positions_only());
+  EXPECT_LT(after.worst_gouge_mm, 1e-4);
 }
 
 }  // namespace
