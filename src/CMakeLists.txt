@@ -29,6 +29,7 @@ add_library(vcrf_core
   planner/footprint.cpp
   planner/full_grid.cpp
   planner/axial_clearance.cpp
+  planner/pose_interference.cpp
   planner/plan_execution.cpp
   motion/part_region.cpp
   motion/raster_layout.cpp
@@ -39,6 +40,7 @@ add_library(vcrf_core
   verify/motion.cpp
   motion/segment_refinement.cpp
   verify/penetration.cpp
+  verify/depth_bound.cpp
   verify/verifier.cpp
   verify/face_samples.cpp
   verify/report_format.cpp

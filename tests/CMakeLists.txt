@@ -24,6 +24,8 @@ add_executable(vcrf_tests
   planner/tool_body_test.cpp
   planner/drop_only_test.cpp
   planner/warm_starts_test.cpp
+  planner/final_check_test.cpp
+  verify/exhaustive_search_test.cpp
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
