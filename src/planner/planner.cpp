@@ -502,7 +502,7 @@ void Planner::Impl::final_check(const Vec2& xy, PositionKind kind, PositionRepor
         const SurfacePoint q = surface.polish(
             search_in_parameters(surface, blocker.face, blocker.param, closeness, step_stop_mm, kDropSettle).at,
             closeness, step_stop_mm);
-        if ((q.p - *pos.p1).norm() >= kNearP && at.touch(cutter, q.p) >= -tolerance) {
+        if ((q.p - *pos.p1).norm() >= near_p_mm && at.touch(cutter, q.p) >= -tolerance) {
           pos.status = ContactStatus::TwoContacts;
           pos.p2 = q.p;
           if (surface.face_count() > 1) pos.p2_face = q.face;
