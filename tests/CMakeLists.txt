@@ -103,6 +103,10 @@ add_test(NAME cli_messages
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> MESHES=${PROJECT_SOURCE_DIR}/meshes bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/messages.sh)
 add_test(NAME cli_hostile
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile.sh)
+# Faults while writing (issue 10 item 7): unwritable outputs, full disks, closed pipes, SIGINT/SIGTERM.
+add_test(NAME cli_faults
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> ROOT=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults.sh)
 
 # STEP and IGES import: its own binary, the only test code that sees OpenCASCADE (SYSTEM headers, its
 # toolkits linked privately); the tests write their STEP and IGES files through OCCT.

@@ -268,11 +268,7 @@ int run_bench(const std::vector<std::string>& args) {
   if (s.repeats < 1) throw InputError("--repeats must be at least 1");
   if (s.threads < 0) throw InputError("--threads must be 0 (all) or a positive count");
   s.quiet = vm.count("quiet") > 0;
-  if (!json_file.empty()) {
-    // Refused now, not after minutes of runs: the JSON's folder must exist.
-    const std::filesystem::path folder = std::filesystem::absolute(json_file).parent_path();
-    if (!std::filesystem::is_directory(folder)) throw InputError("--json: no folder " + folder.string());
-  }
+  if (!json_file.empty()) require_writable(json_file);  // refused now, not after minutes of runs
   const bool quick = vm.count("quick") > 0;
   std::vector<Workload> workloads = vm.count("scaling") ? scaling_workloads(quick) : bench_workloads(quick);
   if (!names.empty()) {

@@ -114,6 +114,7 @@ int run_compare(const std::vector<std::string>& args) {
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const Cutter cutter = cutter_args.cutter();
   (void)similarity(placement);  // a bad placement is refused before any planning
+  if (!csv_file.empty()) require_writable(csv_file);  // so is an unwritable --csv
   settle_sample_spacing(vm, plan_args, cutter);
   // A progress line per input planned, on the terminal only (the table goes to stdout).
   std::unique_ptr<ProgressDisplay> display;

@@ -7,6 +7,7 @@
 
 #include "cli_common.h"
 #include "io/atomic_file.h"
+#include "io/file_reading.h"
 #include "commands.h"
 #include "progress_display.h"
 #include "vcrf/error.h"
@@ -68,7 +69,8 @@ int run_export(const std::vector<std::string>& args) {
   check_planned_cutter(path, cutter, toolpath_file);
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw InputError("cannot create directory " + out_dir + ": " + ec.message());
+  if (ec) throw InputError("cannot create output directory '" + out_dir + "': " + describe_file_error(ec));
+  require_writable(std::filesystem::path(out_dir) / "surface.vtk");  // before the simulation's minutes
 
   // Every view is made (and every check run) before any file is written, and the files are renamed into
   // place together at the end: a refused or failed export leaves the directory as it was.

@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 
 #include "cli_common.h"
+#include "io/atomic_file.h"
 #include "plan_args.h"
 #include "progress_display.h"
 #include "post_args.h"
@@ -196,7 +197,7 @@ int run_plan(const std::vector<std::string>& args) {
   add_cutter_options(desc, cutter_args);
   add_body_options(desc, body_args);
   desc.add_options()
-      ("out,o", po::value(&out)->default_value(out), "toolpath file to write (replaced atomically)")
+      ("out,o", po::value(&out)->default_value(out), "toolpath file to write (replaced atomically; - for standard output, the summary then not printed)")
       ("format", po::value(&format), "csv, json, apt or gcode (default: from the --out extension, else csv)");
   add_plan_options(desc, plan_args);
   add_motion_options(desc, plan_args);
@@ -213,6 +214,7 @@ int run_plan(const std::vector<std::string>& args) {
     throw InputError("unknown toolpath format '" + format + "' (known: csv, json, apt, gcode)");
   const ToolpathFormat out_format = post ? ToolpathFormat::Csv : toolpath_format_from_string(format);
   prepare_post(vm, format, post_args);  // reads the machine file now: a bad one fails before planning
+  require_writable(out);                // as does an --out that cannot be written
   settle_sample_spacing(vm, plan_args, cutter);
   const Part part = load_part(surface_spec, part_args, vm.count("quiet") > 0);
   const std::unique_ptr<PartSurface> surface = part_surface(part, plan_args.sample_spacing_mm, plan_args.mesh_model);
@@ -242,11 +244,13 @@ int run_plan(const std::vector<std::string>& args) {
   PostOutcome post_outcome;
   if (post) post_outcome = write_post_output(path, cutter, format, post_args, out);
   else write_toolpath(path, out, out_format);
-  print_post_outcome(post_outcome, "vcrf plan", vm.count("quiet") > 0, std::cout, std::cerr);
-  if (!vm.count("quiet")) print_summary(path, part.name(), cutter, seconds, resolve_thread_count(plan_args.threads), out,
+  // With --out - the toolpath is standard output: the summary goes to standard error.
+  const bool summary = !vm.count("quiet") && out != "-";
+  print_post_outcome(post_outcome, "vcrf plan", !summary, std::cout, std::cerr);
+  if (summary) print_summary(path, part.name(), cutter, seconds, resolve_thread_count(plan_args.threads), out,
                                            positions_only ? nullptr : &motion);
-  if (!vm.count("quiet") && scallop) print_scallop(scallop_report, plan_args.scallop.target_mm);
-  if (!vm.count("quiet"))
+  if (summary && scallop) print_scallop(scallop_report, plan_args.scallop.target_mm);
+  if (summary)
     if (const auto* smooth = dynamic_cast<const SmoothedMeshSurface*>(surface.get()))
       std::printf("  mesh vs model  %.3g mm  (the mesh's largest deviation from its smooth model: contacts can stay off\n"
                   "                 the tool by this much; vcrf verify --contact-tolerance auto accepts it)\n",

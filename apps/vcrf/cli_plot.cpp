@@ -10,6 +10,7 @@
 #include "progress_display.h"
 #include "python_script.h"
 #include "io/atomic_file.h"
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 #include "vcrf/plot_data.h"
 #include "vcrf/simulate.h"
@@ -91,25 +92,31 @@ int run_plot(const std::vector<std::string>& args) {
   if (!vm.count("no-map")) sim.validate();  // before anything is written
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw InputError("cannot create directory " + out_dir + ": " + ec.message());
+  if (ec) throw InputError("cannot create output directory '" + out_dir + "': " + describe_file_error(ec));
   const std::filesystem::path dir(out_dir);
+  require_writable(dir / "contacts.csv");  // before the simulation's minutes
 
   const std::string contacts = contacts_to_csv(path, passes);
   if (contacts.find('\n') == contacts.size() - 1)
     throw InputError("no cut position with a contact in passes " + passes_text);
-  write_file_atomically(dir / "contacts.csv", contacts);
-  std::string map_file = "-";
+  // Every file is written under a temporary name (the figures by the script) and all are renamed into
+  // the directory together once the script has drawn them: a failure or an interrupt leaves it as it was.
+  StagedFiles files;
+  const std::filesystem::path contacts_csv = files.add(dir / "contacts.csv", contacts);
+  std::string map_csv = "-", map_png = "-";
   if (!vm.count("no-map")) {
     ProgressDisplay display("simulating", "rows", !quiet);
     const SimulateProgress progress = [&](std::size_t done, std::size_t total) { display.update(done, total); };
     const SimulationReport r = simulate_machining(path, part, cutter, sim, progress);
     display.finish();
-    map_file = (dir / "height_map.csv").string();
-    write_height_map_csv(r.map, map_file);
+    map_csv = files.add(dir / "height_map.csv", height_map_to_csv(r.map)).string();
+    map_png = files.reserve(dir / "height_map.png").string();
   }
+  const std::filesystem::path contacts_png = files.reserve(dir / "contacts.png");
   const std::string title = part.name() + ", " + std::filesystem::path(toolpath_file).filename().string();
-  const int status = run_program(python, {script, (dir / "contacts.csv").string(), map_file, out_dir, title}, false);
-  if (status != 0) throw InputError(python + " " + script + " failed with status " + std::to_string(status));
+  const int status = run_program(python, {script, contacts_csv.string(), map_csv, contacts_png.string(), map_png, title}, false);
+  if (status != 0) throw InputError(python + " " + script + " failed with status " + std::to_string(status) + ": nothing written to " + out_dir);
+  files.commit();
   if (!quiet)
     std::cout << "vcrf plot: wrote " << (dir / "contacts.png").string()
               << (vm.count("no-map") ? "" : " and " + (dir / "height_map.png").string()) << "\n";

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli_common.h"
+#include "io/atomic_file.h"
 #include "commands.h"
 #include "post_args.h"
 #include "vcrf/error.h"
@@ -30,7 +31,7 @@ int run_post(const std::vector<std::string>& args) {
   po::options_description desc("Options");
   desc.add_options()("help,h", "show this help")
       ("toolpath", po::value(&toolpath_file)->required(), "toolpath file (CSV or JSON) to convert")
-      ("out,o", po::value(&out)->required(), "APT or G-code file to write (replaced atomically)")
+      ("out,o", po::value(&out)->required(), "APT or G-code file to write (replaced atomically; - for standard output)")
       ("format", po::value(&format), "apt or gcode (default: from the --out extension)");
   add_cutter_options(desc, cutter_args);
   add_post_options(desc, post_args);
@@ -47,11 +48,13 @@ int run_post(const std::vector<std::string>& args) {
   }
   if (!is_post_format(format)) throw InputError("--format must be apt or gcode, not '" + format + "'");
   prepare_post(vm, format, post_args);
+  require_writable(out);
   const Toolpath path = read_toolpath(toolpath_file);
   check_planned_cutter(path, cutter, toolpath_file);
   const PostOutcome outcome = write_post_output(path, cutter, format, post_args, out);
-  print_post_outcome(outcome, "vcrf post", vm.count("quiet") > 0, std::cout, std::cerr);
-  if (!vm.count("quiet"))
+  const bool summary = !vm.count("quiet") && out != "-";  // --out -: the program is standard output
+  print_post_outcome(outcome, "vcrf post", !summary, std::cout, std::cerr);
+  if (summary)
     std::cout << "vcrf post: " << path.positions.size() << " positions from " << toolpath_file << " written as "
               << format << " to " << out << "\n";
   return kExitOk;

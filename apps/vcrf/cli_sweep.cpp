@@ -142,7 +142,9 @@ int run_sweep(const std::vector<std::string>& args) {
 
   const auto t0 = std::chrono::steady_clock::now();
   std::string csv = sweep_csv_header() + "\n";
-  write_file_atomically(out, csv);  // an unwritable --out fails now, not after the first run
+  // An unwritable --out fails now, not after the first run; an existing one is replaced after the first run.
+  require_writable(out);
+  if (runs.empty()) write_file_atomically(out, csv);
   ProgressDisplay progress("vcrf sweep", "runs", !quiet);
   int failed = 0;
   for (std::size_t k = 0; k < runs.size(); ++k) {

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli_common.h"
+#include "io/atomic_file.h"
 #include "commands.h"
 #include "vcrf/error.h"
 #include "vcrf/mesh_export.h"
@@ -68,7 +69,7 @@ int run_tessellate(const std::vector<std::string>& args) {
       ("surface", po::value(&surface_spec)->required(),
        "built-in surface (convex, concave, saddle: the paper's Table 1), a surface JSON file (Bézier, NURBS or a "
        "part of patches, docs/file-formats.md) or a STEP/IGES file (docs/cad-parts.md)")
-      ("out,o", po::value(&out)->required(), "mesh file to write (replaced atomically)")
+      ("out,o", po::value(&out)->required(), "mesh file to write (replaced atomically; - for standard output with --format)")
       ("format", po::value(&format), "stl (binary), stl-ascii or obj (default: from the --out extension)")
       ("cells", po::value<int>(), "N x N grid cells (default 64)")
       ("cells-u", po::value<int>(), "cells along u (with --cells-v)")
@@ -79,11 +80,13 @@ int run_tessellate(const std::vector<std::string>& args) {
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
 
   const MeshFormat mesh_format = choose_format(format, out);
+  require_writable(out);
   const Part part = load_part(surface_spec, part_args, false);
   if (part.mesh()) throw InputError(surface_spec + " is a mesh already: tessellate writes parts of faces as meshes");
   const TriangleMesh mesh = tessellate_as_asked(part, vm);
   write_mesh(mesh, out, mesh_format);
-  std::cout << "vcrf tessellate: " << mesh.triangles.size() << " triangles, " << mesh.vertices.size()
+  if (out != "-")  // --out -: the mesh is standard output
+    std::cout << "vcrf tessellate: " << mesh.triangles.size() << " triangles, " << mesh.vertices.size()
             << " vertices, written to " << out << "\n";
   return kExitOk;
 }

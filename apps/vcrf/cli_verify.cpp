@@ -5,6 +5,7 @@
 #include <map>
 
 #include "cli_common.h"
+#include "io/atomic_file.h"
 #include "commands.h"
 #include "progress_display.h"
 #include "vcrf/error.h"
@@ -120,6 +121,7 @@ int run_verify(const std::vector<std::string>& args) {
   po::variables_map vm;
   if (!parse_or_help(args, desc, kUsage, vm)) return kExitOk;
   const bool quiet = vm.count("quiet") > 0;
+  if (!map_file.empty()) require_writable(map_file);  // before the verification's minutes
   const Cutter cutter = cutter_args.cutter();
   opt.body = body_args.body(cutter);
   const Part part = load_part(surface_spec, part_args, quiet);

@@ -1,10 +1,16 @@
 // vcrf: two-contact positioning of a toroidal cutter for 5-axis machining (VCRF method).
+#include <signal.h>
+
+#include <cerrno>
+#include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli_common.h"
 #include "commands.h"
+#include "io/atomic_file.h"
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 
 namespace {
@@ -25,16 +31,42 @@ Usage:
 
 Exit codes: 0 success, 1 verification failed, 2 bad input.)";
 
+/// `status`, unless what was printed on standard output could not all be written (a closed pipe, a full
+/// disk): then says so and returns the bad-input status. Files are written and renamed before the
+/// summary is printed, so a summary lost this way never leaves a half-written file.
+int checked_stdout(int status, const std::string& command) {
+  errno = 0;
+  std::cout.flush();
+  const bool flushed = std::fflush(stdout) == 0;
+  if (flushed && std::cout && !std::ferror(stdout)) return status;
+  const int error = errno;
+  std::cerr << "vcrf" << (command.empty() ? "" : " " + command) << ": error: cannot write to standard output: "
+            << (error != 0 ? vcrf::describe_file_error(std::error_code(error, std::generic_category())) : "write failed")
+            << "\n";
+  return vcrf::cli::kExitBadInput;
+}
+
+int run(const std::string& command, std::vector<std::string> args);
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace vcrf::cli;
+  // A closed pipe on standard output is an error with a message (EPIPE), not a silent death by SIGPIPE.
+  ::signal(SIGPIPE, SIG_IGN);
+  vcrf::remove_temp_files_on_interrupt();
   std::vector<std::string> args(argv + 1, argv + argc);
+  const std::string command = args.empty() ? std::string() : args[0];
+  return checked_stdout(run(command, args), command);
+}
+
+namespace {
+
+int run(const std::string& command, std::vector<std::string> args) {
+  using namespace vcrf::cli;
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kUsage << "\n";
     return args.empty() ? kExitBadInput : kExitOk;
   }
-  const std::string command = args[0];
   args.erase(args.begin());
   try {
     if (command == "plan") return run_plan(args);
@@ -57,3 +89,5 @@ int main(int argc, char** argv) {
   }
   return kExitBadInput;
 }
+
+}  // namespace

@@ -91,9 +91,8 @@ PostOutcome write_post_output(const Toolpath& path, const Cutter& cutter, const 
     return {};
   }
   if (format != "gcode" || !args.machine) throw InputError("not a post-processor format: '" + format + "' (apt or gcode)");
-  const GcodeProgram program = post_gcode(path, cutter, *args.machine, args.gcode);
-  write_file_atomically(out, program.text);
-  const GcodeReport& r = program.report;
+  GcodeReport r;  // the program streamed into the file as it is made: never held whole
+  write_file_atomically(out, [&](std::ostream& o) { r = write_gcode(path, cutter, *args.machine, args.gcode, o); });
   std::ostringstream s;
   s << r.blocks_written << " blocks written, " << r.blocks_added << " added by subdividing cut blocks; largest deviation "
     << "from the planned motion under joint-linear interpolation: tip " << r.largest_tip_deviation_mm << " mm, axis "

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <signal.h>
+
 #include <filesystem>
 
 #include "vcrf/error.h"
@@ -51,6 +53,7 @@ int run_program(const std::string& program, const std::vector<std::string>& args
   const pid_t pid = fork();
   if (pid < 0) return 127;
   if (pid == 0) {
+    signal(SIGPIPE, SIG_DFL);  // vcrf ignores it (EPIPE instead); the program gets the default back
     if (silence_output) {
       const int null = open("/dev/null", O_WRONLY);
       if (null >= 0) dup2(null, STDOUT_FILENO), dup2(null, STDERR_FILENO);

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """Draws vcrf plot's figures with matplotlib from the CSV files vcrf plot writes.
 
-Usage: vcrf_plot.py CONTACTS.csv HEIGHT_MAP.csv|- OUT_DIR TITLE
-Writes OUT_DIR/contacts.png (the paper's Figure 10: p1 and p2 of the chosen passes in the XY plane,
-and the histogram of |p1 - p2|) and, unless the map is '-', OUT_DIR/height_map.png (a heat map of the
-simulated height of the machined surface above the design surface).
+Usage: vcrf_plot.py CONTACTS.csv HEIGHT_MAP.csv|- CONTACTS_PNG HEIGHT_MAP_PNG|- TITLE
+Writes CONTACTS_PNG (the paper's Figure 10: p1 and p2 of the chosen passes in the XY plane, and the
+histogram of |p1 - p2|) and, unless the map is '-', HEIGHT_MAP_PNG (a heat map of the simulated height
+of the machined surface above the design surface). vcrf plot passes temporary names, renamed into its
+--out-dir once every figure is drawn.
 """
 import csv
-import os
 import sys
 
 import matplotlib
@@ -60,7 +60,7 @@ def contacts_figure(rows, out, title):
     ax_hist.set_title(f"distance between the contacts\n({len(distances)} of {len(rows)} positions with p2)")
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "contacts.png"), dpi=120)
+    fig.savefig(out, format="png", dpi=120)  # out: vcrf's temporary name, renamed when all is drawn
     plt.close(fig)
 
 
@@ -119,18 +119,18 @@ def height_map_figure(rows, out, title):
     ax.set_title(f"{title}\nlargest scallop {scallop_text}, deepest gouge {gouge_text} (as verify --simulate)",
                  fontsize="medium")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "height_map.png"), dpi=120)
+    fig.savefig(out, format="png", dpi=120)
     plt.close(fig)
 
 
 def main():
-    if len(sys.argv) != 5:
+    if len(sys.argv) != 6:
         print(__doc__, file=sys.stderr)
         return 2
-    contacts, height_map, out, title = sys.argv[1:]
-    contacts_figure(read_rows(contacts), out, title)
+    contacts, height_map, contacts_png, height_map_png, title = sys.argv[1:]
+    contacts_figure(read_rows(contacts), contacts_png, title)
     if height_map != "-":
-        height_map_figure(read_rows(height_map), out, title)
+        height_map_figure(read_rows(height_map), height_map_png, title)
     return 0
 
 

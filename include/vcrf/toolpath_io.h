@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 
 #include "vcrf/toolpath.h"
@@ -18,7 +19,12 @@ enum class ToolpathFormat { Csv, Json };
 [[nodiscard]] std::string toolpath_to_csv(const Toolpath& path);
 [[nodiscard]] std::string toolpath_to_json(const Toolpath& path);
 
-/// Writes atomically: a temporary file beside `file`, renamed over it once complete.
+/// The same texts written to `out` a row (a position) at a time: a toolpath of gigabytes is never held
+/// twice. The JSON is byte for byte toolpath_to_json's.
+void write_toolpath_csv(const Toolpath& path, std::ostream& out);
+void write_toolpath_json(const Toolpath& path, std::ostream& out);
+
+/// Writes atomically, streamed: a temporary file beside `file`, renamed over it once complete.
 /// @throw InputError if the file cannot be written.
 void write_toolpath(const Toolpath& path, const std::filesystem::path& file, ToolpathFormat format);
 

@@ -1,8 +1,10 @@
 #include "io/face_json.h"
 
 #include <cstdint>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/file_reading.h"
 #include "vcrf/error.h"
 #include "vcrf/input_limits.h"
 
@@ -14,6 +16,20 @@ nlohmann::json json_document(const std::string& text, const std::string& origin)
   } catch (const nlohmann::json::exception& e) {
     throw InputError(origin + ": malformed JSON: " + e.what());
   }
+}
+
+nlohmann::json json_document_in_file(const std::string& file, const std::string& what) {
+  require_readable(file, what);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot read " + what + " '" + file + "'");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    if (in.bad()) throw InputError("cannot read " + what + " '" + file + "' (read failed)");
+    throw InputError(file + ": malformed JSON: " + e.what());
+  }
+  return doc;
 }
 namespace {
 

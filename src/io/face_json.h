@@ -16,6 +16,11 @@ namespace vcrf {
 /// The JSON document in `text`. @throw InputError "origin: malformed JSON: ..." if it does not parse.
 [[nodiscard]] nlohmann::json json_document(const std::string& text, const std::string& origin);
 
+/// The JSON document in `file`, parsed as it is read (its text is never held besides the document);
+/// `what` names the file's kind in messages. @throw InputError "cannot read WHAT 'FILE': REASON", or
+/// "FILE: malformed JSON: ...".
+[[nodiscard]] nlohmann::json json_document_in_file(const std::string& file, const std::string& what);
+
 /// The face an object describes, by its "type". `origin` names the object in every message
 /// ("part.json: patches[1]"), followed by the JSON path of the problem ("knots_u[3] is smaller than
 /// knots_u[2]").

@@ -175,49 +175,69 @@ int json_int(const nlohmann::json& j, const char* key, const std::string& origin
                    " to " + std::to_string(std::numeric_limits<int>::max()) + ", found " + v.dump());
 }
 
+ToolPosition position_from_json(const nlohmann::json& j, const std::string& origin) {
+  ToolPosition p;
+  p.pass = json_int(j, "pass", origin);
+  p.index = json_int(j, "index", origin);
+  p.kind = kind_from_field(j.at("kind").get<std::string>(), origin);
+  auto v3 = [&](const char* key) {
+    const auto& a = j.at(key);
+    Vec3 v(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
+    if (!v.allFinite()) throw InputError(origin + ": field '" + key + "' is not finite");
+    return v;
+  };
+  const auto& fp = j.at("footprint");
+  p.footprint = Vec2(fp.at(0).get<double>(), fp.at(1).get<double>());
+  p.tip = v3("tip");
+  p.axis = v3("axis");
+  if (std::abs(p.axis.norm() - 1) > 1e-6) throw InputError(origin + ": an axis is not a unit vector");
+  p.drop_z = j.at("drop_z").get<double>();
+  p.tilt_deg = j.at("tilt_deg").get<double>();
+  if (!p.footprint.allFinite() || !std::isfinite(p.drop_z) || !std::isfinite(p.tilt_deg))
+    throw InputError(origin + ": footprint, drop_z or tilt_deg is not finite");
+  if (j.contains("p1") && !j["p1"].is_null()) p.p1 = v3("p1");
+  if (j.contains("p2") && !j["p2"].is_null()) p.p2 = v3("p2");
+  const auto face_index = [&](const char* key) {
+    if (!j.contains(key)) return -1;
+    const auto& f = j[key];
+    if (!f.is_number_integer() || f.get<long long>() < 0 || f.get<long long>() > 1000000000)
+      throw InputError(origin + ": '" + key + "' must be a face index from 0");
+    return f.get<int>();
+  };
+  p.p1_face = face_index("p1_face");
+  p.p2_face = face_index("p2_face");
+  p.status = status_from_string(j.at("status").get<std::string>(), origin);
+  return p;
+}
+
+/// Parsed as a stream, a position at a time: each is turned into a ToolPosition as soon as its object
+/// ends and dropped from the document, which thus never holds the positions (a toolpath of gigabytes as
+/// a JSON document would take ten times that).
 Toolpath parse_json(std::istream& text, const std::string& origin) {
+  using Event = nlohmann::json::parse_event_t;
+  Toolpath path;
+  bool in_positions = false;
+  const auto take_positions = [&](int depth, Event event, nlohmann::json& parsed) {
+    if (depth == 1 && event == Event::key) in_positions = parsed == "positions";
+    if (!in_positions || depth != 2 || event != Event::object_end) return true;
+    try {
+      path.positions.push_back(position_from_json(parsed, origin));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(origin + ": not a vcrf toolpath: " + e.what());
+    }
+    return false;  // not kept in the document
+  };
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(text);
+    doc = nlohmann::json::parse(text, take_positions);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(origin + ": malformed JSON: " + e.what());
   }
-  Toolpath path;
   try {
-    for (const auto& j : doc.at("positions")) {
-      ToolPosition p;
-      p.pass = json_int(j, "pass", origin);
-      p.index = json_int(j, "index", origin);
-      p.kind = kind_from_field(j.at("kind").get<std::string>(), origin);
-      auto v3 = [&](const char* key) {
-        const auto& a = j.at(key);
-        Vec3 v(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>());
-        if (!v.allFinite()) throw InputError(origin + ": field '" + key + "' is not finite");
-        return v;
-      };
-      const auto& fp = j.at("footprint");
-      p.footprint = Vec2(fp.at(0).get<double>(), fp.at(1).get<double>());
-      p.tip = v3("tip");
-      p.axis = v3("axis");
-      if (std::abs(p.axis.norm() - 1) > 1e-6) throw InputError(origin + ": an axis is not a unit vector");
-      p.drop_z = j.at("drop_z").get<double>();
-      p.tilt_deg = j.at("tilt_deg").get<double>();
-      if (!p.footprint.allFinite() || !std::isfinite(p.drop_z) || !std::isfinite(p.tilt_deg))
-        throw InputError(origin + ": footprint, drop_z or tilt_deg is not finite");
-      if (j.contains("p1") && !j["p1"].is_null()) p.p1 = v3("p1");
-      if (j.contains("p2") && !j["p2"].is_null()) p.p2 = v3("p2");
-      const auto face_index = [&](const char* key) {
-        if (!j.contains(key)) return -1;
-        const auto& f = j[key];
-        if (!f.is_number_integer() || f.get<long long>() < 0 || f.get<long long>() > 1000000000)
-          throw InputError(origin + ": '" + key + "' must be a face index from 0");
-        return f.get<int>();
-      };
-      p.p1_face = face_index("p1_face");
-      p.p2_face = face_index("p2_face");
-      p.status = status_from_string(j.at("status").get<std::string>(), origin);
-      path.positions.push_back(p);
-    }
+    if (!doc.is_object() || !doc.contains("positions"))
+      throw InputError(origin + ": not a vcrf toolpath: no \"positions\"");
+    if (!doc["positions"].is_array() || !doc["positions"].empty())
+      throw InputError(origin + ": not a vcrf toolpath: \"positions\" must be an array of objects");
     if (doc.contains("provenance")) path.provenance = provenance_from_json(doc["provenance"], origin);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(origin + ": not a vcrf toolpath: " + e.what());
@@ -266,9 +286,11 @@ const std::string& toolpath_csv_header() {
   return header;
 }
 
-std::string toolpath_to_csv(const Toolpath& path) {
-  // The CSV has no status column: a cut row refused for the tool's body would read back as a cut, and a
-  // post would drive the body into the part. Such a toolpath is written as JSON only.
+namespace {
+
+/// The CSV has no status column: a cut row refused for the tool's body would read back as a cut, and a
+/// post would drive the body into the part. Such a toolpath is written as JSON only.
+void refuse_csv_of_body_collisions(const Toolpath& path) {
   const auto refused = std::count_if(path.positions.begin(), path.positions.end(), [](const ToolPosition& p) {
     return p.kind == PositionKind::Cut && p.status == ContactStatus::BodyCollision;
   });
@@ -276,51 +298,100 @@ std::string toolpath_to_csv(const Toolpath& path) {
     throw InputError(std::to_string(refused) + " cut position" + (refused == 1 ? " is" : "s are") +
                      " refused for the tool's body (status body-collision), which CSV cannot say (it would read back "
                      "as a cut): write JSON (--format json or an --out ending in .json), or plan as motion");
-  std::string out = toolpath_csv_header() + "\n";
-  auto point = [&](const std::optional<Vec3>& p) {
-    if (!p) return std::string(",,");
-    return number(p->x()) + "," + number(p->y()) + "," + number(p->z());
-  };
-  for (const ToolPosition& p : path.positions) {
-    out += std::to_string(p.pass) + "," + std::to_string(p.index) + "," + std::string(to_string(p.kind));
-    for (double x : {p.footprint.x(), p.footprint.y(), p.tip.x(), p.tip.y(), p.tip.z(), p.axis.x(), p.axis.y(),
-                     p.axis.z(), p.drop_z, p.tilt_deg})
-      out += "," + number(x);
-    out += "," + point(p.p1) + "," + point(p.p2) + "\n";
-  }
-  return out;
 }
 
-std::string toolpath_to_json(const Toolpath& path) {
-  nlohmann::json positions = nlohmann::json::array();
-  for (const ToolPosition& p : path.positions) {
-    nlohmann::json j;
-    j["pass"] = p.pass;
-    j["index"] = p.index;
-    j["kind"] = std::string(to_string(p.kind));
-    j["status"] = std::string(to_string(p.status));
-    j["footprint"] = {p.footprint.x(), p.footprint.y()};
-    j["tip"] = vec_json(p.tip);
-    j["axis"] = vec_json(p.axis);
-    j["drop_z"] = p.drop_z;
-    j["tilt_deg"] = p.tilt_deg;
-    j["p1"] = p.p1 ? vec_json(*p.p1) : nlohmann::json(nullptr);
-    j["p2"] = p.p2 ? vec_json(*p.p2) : nlohmann::json(nullptr);
-    if (p.p1 && p.p1_face >= 0) j["p1_face"] = p.p1_face;
-    if (p.p2 && p.p2_face >= 0) j["p2_face"] = p.p2_face;
-    positions.push_back(std::move(j));
-  }
+nlohmann::json position_json(const ToolPosition& p) {
+  nlohmann::json j;
+  j["pass"] = p.pass;
+  j["index"] = p.index;
+  j["kind"] = std::string(to_string(p.kind));
+  j["status"] = std::string(to_string(p.status));
+  j["footprint"] = {p.footprint.x(), p.footprint.y()};
+  j["tip"] = vec_json(p.tip);
+  j["axis"] = vec_json(p.axis);
+  j["drop_z"] = p.drop_z;
+  j["tilt_deg"] = p.tilt_deg;
+  j["p1"] = p.p1 ? vec_json(*p.p1) : nlohmann::json(nullptr);
+  j["p2"] = p.p2 ? vec_json(*p.p2) : nlohmann::json(nullptr);
+  if (p.p1 && p.p1_face >= 0) j["p1_face"] = p.p1_face;
+  if (p.p2 && p.p2_face >= 0) j["p2_face"] = p.p2_face;
+  return j;
+}
+
+/// The document without its positions (an empty array in their place).
+nlohmann::json document_json(const Toolpath& path) {
   nlohmann::json doc;
   doc["format"] = "vcrf-toolpath";
   doc["version"] = 1;
   doc["units"] = {{"length", "mm"}, {"angle", "deg"}};
   doc["provenance"] = provenance_json(path.provenance);
-  doc["positions"] = std::move(positions);
-  return doc.dump(1) + "\n";  // nlohmann writes doubles with round-trip (17 significant digit) precision
+  doc["positions"] = nlohmann::json::array();
+  return doc;
+}
+
+constexpr int kJsonIndent = 1;  // nlohmann writes doubles with round-trip (17 significant digit) precision
+
+}  // namespace
+
+void write_toolpath_csv(const Toolpath& path, std::ostream& out) {
+  refuse_csv_of_body_collisions(path);
+  out << toolpath_csv_header() << "\n";
+  auto point = [&](const std::optional<Vec3>& p) {
+    if (!p) return std::string(",,");
+    return number(p->x()) + "," + number(p->y()) + "," + number(p->z());
+  };
+  std::string row;
+  for (const ToolPosition& p : path.positions) {
+    row = std::to_string(p.pass) + "," + std::to_string(p.index) + "," + std::string(to_string(p.kind));
+    for (double x : {p.footprint.x(), p.footprint.y(), p.tip.x(), p.tip.y(), p.tip.z(), p.axis.x(), p.axis.y(),
+                     p.axis.z(), p.drop_z, p.tilt_deg})
+      row += "," + number(x);
+    row += "," + point(p.p1) + "," + point(p.p2) + "\n";
+    out << row;
+  }
+}
+
+void write_toolpath_json(const Toolpath& path, std::ostream& out) {
+  // The document as nlohmann's dump(1) writes it, a position at a time: the positions array is the
+  // document's one array of objects, at depth 1, so each position is its own dump(1) indented by two.
+  const std::string doc = document_json(path).dump(kJsonIndent);
+  const std::string empty = "\"positions\": []";
+  const std::size_t at = doc.find(empty);
+  if (at == std::string::npos || path.positions.empty()) {
+    out << doc << "\n";
+    return;
+  }
+  out << doc.substr(0, at) << "\"positions\": [\n";
+  std::string text;
+  for (std::size_t k = 0; k < path.positions.size(); ++k) {
+    text = position_json(path.positions[k]).dump(kJsonIndent);
+    out << (k == 0 ? "  " : ",\n  ");
+    std::size_t from = 0;
+    for (std::size_t nl = text.find('\n'); nl != std::string::npos; from = nl + 1, nl = text.find('\n', from))
+      out.write(text.data() + from, static_cast<std::streamsize>(nl + 1 - from)) << "  ";
+    out.write(text.data() + from, static_cast<std::streamsize>(text.size() - from));
+  }
+  out << "\n ]" << doc.substr(at + empty.size()) << "\n";
+}
+
+std::string toolpath_to_csv(const Toolpath& path) {
+  std::ostringstream out;
+  write_toolpath_csv(path, out);
+  return std::move(out).str();
+}
+
+std::string toolpath_to_json(const Toolpath& path) {
+  nlohmann::json doc = document_json(path);
+  for (const ToolPosition& p : path.positions) doc["positions"].push_back(position_json(p));
+  return doc.dump(kJsonIndent) + "\n";
 }
 
 void write_toolpath(const Toolpath& path, const std::filesystem::path& file, ToolpathFormat format) {
-  write_file_atomically(file, format == ToolpathFormat::Csv ? toolpath_to_csv(path) : toolpath_to_json(path));
+  if (format == ToolpathFormat::Csv) refuse_csv_of_body_collisions(path);  // before the file is touched
+  write_file_atomically(file, [&](std::ostream& out) {
+    if (format == ToolpathFormat::Csv) write_toolpath_csv(path, out);
+    else write_toolpath_json(path, out);
+  });
 }
 
 Toolpath read_toolpath(const std::filesystem::path& file) {

@@ -11,6 +11,7 @@
 #include "simulate/ridge.h"
 #include "vcrf/error.h"
 #include "vcrf/motion.h"
+#include "iteration_limits.h"
 
 namespace vcrf {
 namespace {
@@ -130,12 +131,14 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
     }
     ok = std::move(t);
   }
-  while (fail->step - ok->step > s.step_tolerance_mm) {
+  for (int it = 0; it < kMaxBisectionSteps && fail->step - ok->step > s.step_tolerance_mm; ++it) {
     const double width = fail->step - ok->step;
     double step = ok->step + 0.5 * width;
     const double r_ok = ok->ridge.max_mm, r_fail = fail->ridge.max_mm;
     if (std::isfinite(r_fail) && r_fail > r_ok)
       step = ok->step + std::clamp((target - r_ok) / (r_fail - r_ok), kSafeguard, 1 - kSafeguard) * width;
+    // A --scallop-step-tolerance below the spacing of doubles: the bracket cannot be split any more.
+    if (!(step > ok->step && step < fail->step)) break;
     Trial m = placer.trial(previous, a_previous, step, number);
     (m.ridge.holds(target) ? ok : fail) = std::move(m);
   }
@@ -188,9 +191,12 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
   // (On the concave surface the tool leans on the edge x = 0 up to about 3 mm in.) Steps of kFirstInsetMm
   // up to half the largest step.
   constexpr double kFirstInsetMm = 0.5;
-  for (double inset = kFirstInsetMm; passes.back().segments.empty() && inset <= max_step / 2; inset += kFirstInsetMm) {
-    a = std::min(extent.hi, extent.lo + inset);
+  // Counted in whole insets and ended at the far edge: with a large --max-side-step (1e300) the inset, a
+  // double stepped by 0.5, would stop moving, and the far edge's pass was planned again and again.
+  for (long k = 1; passes.back().segments.empty() && static_cast<double>(k) * kFirstInsetMm <= max_step / 2; ++k) {
+    a = std::min(extent.hi, extent.lo + static_cast<double>(k) * kFirstInsetMm);
     passes.back() = placer.plan_pass(a, 0);
+    if (a == extent.hi) break;  // the far edge is planned: a further inset would plan it again
   }
   if (passes.back().segments.empty())
     throw InputError("no cutting segment remains near the region's first edge: every station is off the part or on its edge");

@@ -87,7 +87,10 @@ std::vector<RasterStation> pass_stations(const PartRegion& region, const MotionO
   std::vector<std::array<double, 2>> stretches;
   bool inside = false;
   double start = 0, previous = t_lo;
-  for (double t = t_lo;; t = std::min(t + step_t, t_hi)) {
+  // An integer counter, not t += step_t: far out (t ~ 1e9 mm) a step below the spacing of doubles would
+  // leave t where it is for ever. At most (t_hi - t_lo) / step_t + 1 <= kLineSamples + 3 points.
+  for (long k = 0;; ++k) {
+    const double t = std::min(t_lo + static_cast<double>(k) * step_t, t_hi);
     const bool c = covered(t);
     if (c && !inside) start = bisect_edge(t, previous, covered);
     if (!c && inside) stretches.push_back({start, bisect_edge(previous, t, covered)});

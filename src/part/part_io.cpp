@@ -13,8 +13,7 @@ namespace {
 
 /// A surface JSON file: one face ({"type": "bezier"} or {"type": "nurbs"}) or a part of several
 /// ({"type": "part", "patches": [face, ...]}).
-Part part_from_json(const std::string& text, const std::string& origin) {
-  const nlohmann::json doc = json_document(text, origin);
+Part part_from_json(const nlohmann::json& doc, const std::string& origin) {
   if (!doc.is_object()) throw InputError(origin + ": expected a JSON object with a \"type\"");
   const auto type = doc.find("type");
   if (type == doc.end() || !type->is_string())
@@ -63,7 +62,7 @@ Part load_part(const std::string& spec, const PartLoadOptions& options) {
   if (!reason.empty())
     throw InputError("cannot read surface '" + spec + "': " + reason +
                      " (and not a built-in name: convex, concave, saddle)");
-  return part_from_json(read_whole_file(spec, "surface"), spec);
+  return part_from_json(json_document_in_file(spec, "surface"), spec);
 }
 
 }  // namespace vcrf

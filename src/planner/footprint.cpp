@@ -31,7 +31,14 @@ void check(const char* what, double start, double end, double step) {
 std::vector<double> evenly_spaced(double start, double end, double step) {
   std::vector<double> out;
   const double slack = 0.01 * step;  // a station this close to `end` is taken as `end` itself
-  const long n = static_cast<long>(std::floor((end - start + slack) / step));
+  const double count = std::floor((end - start + slack) / step);
+  if (!(count <= kMaxPositions)) {  // also NaN: a step of 1e-300 over 100 mm must not exhaust memory
+    std::ostringstream msg;
+    msg << "a step of " << step << " mm from " << start << " to " << end << " mm makes " << count
+        << " positions, more than " << kMaxPositions << ": the step is too small";
+    throw InputError(msg.str());
+  }
+  const long n = static_cast<long>(count);
   for (long k = 0; k <= n; ++k) out.push_back(start + k * step);
   if (out.empty() || end - out.back() > slack) out.push_back(end);
   else out.back() = end;

@@ -14,6 +14,9 @@ constexpr int kMaxNewtonSteps = 30;
 constexpr double kDifferenceFraction = 1e-4;  // finite-difference spacing, as a fraction of the first step
 constexpr double kEigenFloor = 1e-6;          // relative: a Hessian eigenvalue below this is taken as this
 constexpr int kLineSearchHalvings = 6;        // a Newton step is halved at most this often before it is given up
+// Guard: every round halves the step or lowers f strictly, so the search ends, but a value that keeps
+// creeping down by round-off could take a very long time: at most this many rounds (28 evaluations each).
+constexpr int kMaxCompassRounds = 100'000;
 
 struct Search {
   const std::function<double(const Vec2&)>& f;
@@ -45,7 +48,7 @@ struct Search {
   /// fraction, or a negative number if aborted.
   double compass(double fraction, double stop) {
     int successes = 0;
-    while (fraction > stop) {
+    for (int round = 0; round < kMaxCompassRounds && fraction > stop; ++round) {
       Vec2 best_x = r.x;
       double best_v = r.value;
       for (const auto& d : kDirections) {

@@ -37,7 +37,8 @@ std::string where(const ToolPosition& p) {
 
 class ProgramWriter {
  public:
-  ProgramWriter(const Machine& m, const GcodeOptions& o) : m_(m), o_(o), tilt_(tilt_axis_letter(m.family)) {}
+  ProgramWriter(const Machine& m, const GcodeOptions& o, std::ostream& out)
+      : m_(m), o_(o), tilt_(tilt_axis_letter(m.family)), out_(out) {}
 
   /// A comment. Its text can come from a machine file: a parenthesis would end or nest the comment and a
   /// control character (a newline) would start a line of its own, so they become '[', ']' and ' '.
@@ -82,7 +83,6 @@ class ProgramWriter {
   }
 
   [[nodiscard]] int records() const { return records_; }
-  [[nodiscard]] std::string text() const { return out_.str(); }
 
  private:
   void set_mode(const char* mode) {
@@ -122,7 +122,7 @@ class ProgramWriter {
   std::string mode_ = "G94";
   MachineAxes last_;
   int records_ = 0;
-  std::ostringstream out_;
+  std::ostream& out_;  // the program, written as it is made
 };
 
 /// `a` moved along the machine tool axis until the gauge point is at the safe Z (never downwards).
@@ -165,7 +165,7 @@ void check_options(const GcodeOptions& o) {
 
 class GcodePoster {
  public:
-  GcodePoster(const Machine& m, const GcodeOptions& o) : m_(m), o_(o), w_(m, o) {
+  GcodePoster(const Machine& m, const GcodeOptions& o, std::ostream& out) : m_(m), o_(o), w_(m, o, out) {
     tol_.tip_mm = o.linearisation_tolerance_mm;
     tol_.axis_rad = o.axis_tolerance_deg / kDegPerRad;
     tol_.rtcp = o.rtcp;
@@ -200,14 +200,14 @@ class GcodePoster {
     }
   }
 
-  GcodeProgram finish() {
+  GcodeReport finish() {
     if (o_.rtcp) w_.line("G49");
     if (o_.inverse_time) w_.line("G94");
     if (m_.spindle_rpm) w_.line("M5");
     w_.line("M30");
     w_.line("%");
     report_.blocks_written = w_.records();
-    return {w_.text(), report_};
+    return report_;
   }
 
  private:
@@ -280,12 +280,19 @@ class GcodePoster {
 
 }  // namespace
 
-GcodeProgram post_gcode(const Toolpath& path, const Cutter& cutter, const Machine& m, const GcodeOptions& options) {
+GcodeReport write_gcode(const Toolpath& path, const Cutter& cutter, const Machine& m, const GcodeOptions& options,
+                        std::ostream& out) {
   check_options(options);
-  GcodePoster poster(m, options);
+  GcodePoster poster(m, options, out);
   poster.header(cutter);
   for (const auto& group : split_into_motion_groups(path)) poster.group(group);
   return poster.finish();
+}
+
+GcodeProgram post_gcode(const Toolpath& path, const Cutter& cutter, const Machine& m, const GcodeOptions& options) {
+  std::ostringstream out;
+  GcodeReport report = write_gcode(path, cutter, m, options, out);
+  return {std::move(out).str(), std::move(report)};
 }
 
 std::string toolpath_to_gcode(const Toolpath& path, const Cutter& cutter, const Machine& m) {

@@ -14,6 +14,7 @@
 #include "simulate/tool_lower_sheet.h"
 #include "vcrf/error.h"
 #include "vcrf/footprint.h"
+#include "iteration_limits.h"
 
 namespace vcrf {
 namespace {
@@ -57,7 +58,7 @@ double golden_lowest(const std::vector<ToolPosition>& run, const Cutter& cutter,
   double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
   double fc = f(c), fd = f(d);
   double best = std::min({z_known, fc, fd});
-  while (b - a > kParameterTolerance) {
+  for (int it = 0; it < kMaxGoldenSectionSteps && b - a > kParameterTolerance; ++it) {
     if (fc < fd) {
       b = d, d = c, fd = fc;
       c = b - kInvPhi * (b - a);
@@ -257,7 +258,7 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
                          double u0 = previous_u, u1 = u;
                          const double sign0 = previous.ea - previous.eb;
                          Point mid;
-                         while ((u1 - u0) * std::abs(gap) > kCrestToleranceMm) {
+                         for (int it = 0; it < kMaxBisectionSteps && (u1 - u0) * std::abs(gap) > kCrestToleranceMm; ++it) {
                            const double um = 0.5 * (u0 + u1);
                            mid = evaluate(um);
                            if (!mid.valid || !std::isfinite(mid.ea) || !std::isfinite(mid.eb)) break;

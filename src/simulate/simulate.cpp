@@ -18,6 +18,7 @@
 #include "simulate/design_height.h"
 #include "simulate/tool_lower_sheet.h"
 #include "vcrf/error.h"
+#include "iteration_limits.h"
 
 namespace vcrf {
 namespace {
@@ -177,7 +178,7 @@ class EnvelopeFinder {
     double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
     double fc = entry(x, y, run, c), fd = entry(x, y, run, d);
     double best = std::min({z_sigma, fc, fd});
-    while (b - a > tolerance_) {
+    for (int it = 0; it < kMaxGoldenSectionSteps && b - a > tolerance_; ++it) {
       if (fc < fd) {
         b = d, d = c, fd = fc;
         c = b - kInvPhi * (b - a);

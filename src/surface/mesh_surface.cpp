@@ -16,6 +16,7 @@
 #include "surface/mesh_height_grid.h"
 
 #include "vcrf/error.h"
+#include "iteration_limits.h"
 
 namespace vcrf {
 namespace {
@@ -180,7 +181,7 @@ std::pair<double, double> minimize_on_unit_interval(F f, double tol) {
   double a = std::max(0.0, best_t - 1.0 / kSeeds), b = std::min(1.0, best_t + 1.0 / kSeeds);
   constexpr double g = 0.6180339887498949;
   double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
-  while (b - a > tol) {
+  for (int it = 0; it < kMaxGoldenSectionSteps && b - a > tol; ++it) {
     if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
     else a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
   }

@@ -29,6 +29,7 @@
 #include "vcrf/geometry.h"
 #include "vcrf/toolpath.h"
 #include "vcrf/verifier.h"
+#include "iteration_limits.h"
 
 namespace vcrf::verify {
 
@@ -100,7 +101,7 @@ void golden_section_maximum(double lo, double hi, double movement, double final_
   const double per_unit = movement / (hi - lo);
   double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
   double f1 = f(x1), f2 = f(x2);
-  while ((hi - lo) * per_unit > final_movement) {
+  for (int it = 0; it < kMaxGoldenSectionSteps && (hi - lo) * per_unit > final_movement; ++it) {
     if (f1 >= f2) {
       hi = x2;
       x2 = x1;

@@ -5,8 +5,12 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
+#include <ostream>
+#include <sstream>
 #include <string>
 
 #include "io/atomic_file.h"
@@ -84,6 +88,99 @@ TEST(InterruptedWrite, UnwritableTargetNamesTheTarget) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/no/such/dir/out.csv"), std::string::npos) << e.what();
   }
+}
+
+std::string contents_of(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The message of the InputError that `write` throws ("" if none).
+template <class F>
+std::string message_of(F&& write) {
+  try {
+    write();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Issue 10 item 7: a full disk. /dev/full fails every write with ENOSPC; the message names the target and
+// the reason (the old writer renamed a temporary file over /dev/full's name and said nothing).
+TEST(FaultWhileWriting, FullDiskNamesTheTargetAndTheReason) {
+  const std::string m = message_of([] { write_file_atomically("/dev/full", "a toolpath\n"); });
+  EXPECT_NE(m.find("'/dev/full': no space left on device"), std::string::npos) << m;
+}
+
+TEST(FaultWhileWriting, FullDiskStopsAStreamedWriteAtItsFirstFailedWrite) {
+  long written = 0;
+  const std::string m = message_of([&] {
+    write_file_atomically("/dev/full", [&](std::ostream& out) {
+      for (; written < 10'000'000; ++written) out << "G1 X1.0000 Y2.0000 Z3.0000\n";
+    });
+  });
+  EXPECT_NE(m.find("no space left on device"), std::string::npos) << m;
+  EXPECT_LT(written, 10'000'000);  // the writer was stopped, not left to run into a dead stream
+}
+
+TEST(FaultWhileWriting, TargetThatIsADirectoryIsRefusedAndUntouched) {
+  const auto dir = fresh_dir("is_dir");
+  std::filesystem::create_directory(dir / "out.csv");
+  const std::string m = message_of([&] { write_file_atomically(dir / "out.csv", "x"); });
+  EXPECT_NE(m.find("out.csv': is a directory"), std::string::npos) << m;
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "out.csv"));
+  EXPECT_EQ(entries(dir), 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FaultWhileWriting, MissingDirectoryIsNamed) {
+  const auto dir = fresh_dir("missing");
+  const std::string m = message_of([&] { require_writable(dir / "no" / "out.csv"); });
+  EXPECT_NE(m.find("no directory '" + (dir / "no").string() + "': no such file or directory"), std::string::npos) << m;
+  EXPECT_EQ(entries(dir), 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FaultWhileWriting, ExceptionFromAStreamedWriterLeavesTheOldOutputAndNoTemporaryFile) {
+  const auto dir = fresh_dir("writer_throws");
+  std::ofstream(dir / "out.nc") << "the old program\n";
+  const std::string m = message_of([&] {
+    write_file_atomically(dir / "out.nc", [](std::ostream& out) {
+      out << std::string(1 << 20, 'G');  // part of the new program is in the temporary file
+      throw InputError("a position out of the machine's limits");
+    });
+  });
+  EXPECT_EQ(m, "a position out of the machine's limits");
+  EXPECT_EQ(entries(dir), 1);
+  EXPECT_EQ(contents_of(dir / "out.nc"), "the old program\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FaultWhileWriting, StreamedWriteReplacesTheTargetWithAllItsContents) {
+  const auto dir = fresh_dir("streamed");
+  std::ofstream(dir / "out.csv") << "old\n";
+  std::string expected;
+  for (int k = 0; k < 100'000; ++k) expected += std::to_string(k) + ",1.5,2.5\n";  // several buffers' worth
+  write_file_atomically(dir / "out.csv", [&](std::ostream& out) {
+    for (int k = 0; k < 100'000; ++k) out << k << ",1.5,2.5\n";
+  });
+  EXPECT_EQ(contents_of(dir / "out.csv"), expected);
+  EXPECT_EQ(entries(dir), 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FaultWhileWriting, ReplacedFileKeepsItsPermissions) {
+  const auto dir = fresh_dir("mode");
+  std::ofstream(dir / "out.csv") << "old\n";
+  ::chmod((dir / "out.csv").c_str(), 0640);
+  write_file_atomically(dir / "out.csv", "new\n");
+  struct stat st {};
+  ASSERT_EQ(::stat((dir / "out.csv").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "vcrf/error.h"
 #include "vcrf/toolpath_io.h"
@@ -76,6 +77,33 @@ TEST(ToolpathIo, FailedWriteLeavesNoFileBehind) {
   const auto dir = std::filesystem::temp_directory_path() / "vcrf_no_such_dir" / "x.csv";
   EXPECT_THROW(write_toolpath(sample_path(), dir, ToolpathFormat::Csv), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+// Issue 10 item 8: toolpaths are written and read a position at a time. The streamed JSON is the
+// document's own dump byte for byte (provenance, faces and an empty toolpath included).
+TEST(ToolpathIo, StreamedJsonIsTheDocumentByteForByte) {
+  Toolpath t = sample_path();
+  t.positions[1].p1_face = 2;
+  t.positions[1].p2_face = 0;
+  t.provenance.surface = "part.json";
+  t.provenance.options["positions"] = "[]";  // a look-alike of the positions key inside the provenance
+  for (const Toolpath& path : {t, Toolpath{}}) {
+    std::ostringstream streamed;
+    write_toolpath_json(path, streamed);
+    EXPECT_EQ(streamed.str(), toolpath_to_json(path));
+  }
+  std::ostringstream csv;
+  write_toolpath_csv(t, csv);
+  EXPECT_EQ(csv.str(), toolpath_to_csv(t));
+}
+
+TEST(ToolpathIo, StreamedJsonReadingRefusesPositionsThatAreNotObjects) {
+  const auto file = std::filesystem::temp_directory_path() / "vcrf_positions_not_objects.json";
+  for (const char* text : {R"({"positions": [1, 2]})", R"({"positions": {"a": 1}})", R"({"format": "x"})"}) {
+    std::ofstream(file) << text;
+    EXPECT_THROW((void)read_toolpath(file), InputError) << text;
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -45,5 +45,15 @@ TEST(Footprint, RefusesEmptyOrImpossibleFootprints) {
   EXPECT_THROW((void)make_footprint(s), InputError);
 }
 
+// Issue 10 item 8: stations along a pass come from evenly_spaced, which allocated (end - start) / step
+// of them whatever the step: a forward step of 1e-9 mm over 100 mm asked for 1e11 doubles (a step of
+// 1e-300, for an infinite count). It refuses more positions than a footprint may have.
+TEST(EvenlySpaced, RefusesAStepThatMakesTooManyPositions) {
+  EXPECT_THROW((void)evenly_spaced(0, 100, 1e-9), InputError);
+  EXPECT_THROW((void)evenly_spaced(0, 100, 1e-300), InputError);
+  EXPECT_THROW((void)evenly_spaced(-1e9, 1e9, 1e-300), InputError);
+  EXPECT_EQ(evenly_spaced(0, 100, 1e-4).size(), 1'000'001u);  // fine steps within the bound still work
+}
+
 }  // namespace
 }  // namespace vcrf

@@ -359,5 +359,23 @@ TEST(MotionCheck, ToolHighAboveThePartIsNotMeasured) {
   EXPECT_GT(r.moves[1].max_penetration_mm, -20 - 1e-9);
 }
 
+// Issue 10 item 8, a loop that steps in floating point: the golden-section refinement of a move ran
+// `while ((hi - lo) * per_unit > final_movement)`; on a bracket a few spacings of doubles wide (1e9 up)
+// whose movement per unit is large, the midpoints round onto the ends and the bracket stops shrinking:
+// for ever. It now ends after at most kMaxGoldenSectionSteps, at the best point doubles can hold.
+TEST(GoldenSectionMaximum, EndsOnABracketThatDoublesCannotSplit) {
+  const double lo = 1e9, hi = 1e9 + 1e-6, peak = lo + 3e-7;  // the spacing of doubles at 1e9 is 1.19e-7
+  int calls = 0;
+  double best_x = lo, best_f = -std::numeric_limits<double>::infinity();
+  verify::golden_section_maximum(lo, hi, /*movement=*/1.0, /*final_movement=*/1e-4, [&](double x) {
+    ++calls;
+    const double f = -std::abs(x - peak);
+    if (f > best_f) best_f = f, best_x = x;
+    return f;
+  });
+  EXPECT_LE(calls, kMaxGoldenSectionSteps + 2);
+  EXPECT_LE(std::abs(best_x - peak), 2 * 1.2e-7);  // within two spacings of doubles of the peak
+}
+
 }  // namespace
 }  // namespace vcrf

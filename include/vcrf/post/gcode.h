@@ -1,6 +1,7 @@
 // 5-axis G-code for a toolpath on a named machine (docs/post-processing.md, docs/file-formats.md).
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,11 @@ struct GcodeProgram {
 /// option is not a positive number.
 [[nodiscard]] GcodeProgram post_gcode(const Toolpath& path, const Cutter& cutter, const Machine& machine,
                                       const GcodeOptions& options);
+
+/// post_gcode's program written to `out` as it is made (a program of gigabytes is never held whole);
+/// returns the report. An exception leaves `out` with the program's beginning.
+GcodeReport write_gcode(const Toolpath& path, const Cutter& cutter, const Machine& machine, const GcodeOptions& options,
+                        std::ostream& out);
 
 /// post_gcode with the default options, the text only.
 [[nodiscard]] std::string toolpath_to_gcode(const Toolpath& path, const Cutter& cutter, const Machine& machine);
