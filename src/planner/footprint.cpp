@@ -35,7 +35,7 @@ std::vector<double> evenly_spaced(double start, double end, double step) {
   if (!(count <= kMaxPositions)) {  // also NaN: a step of 1e-300 over 100 mm must not exhaust memory
     std::ostringstream msg;
     msg << "a step of " << step << " mm from " << start << " to " << end << " mm makes " << count
-        << " positions, more than " << kMaxPositions << ": the step is too small";
+        << " positions, more than " << kMaxPositions << " (a step too small for the extent)";
     throw InputError(msg.str());
   }
   const long n = static_cast<long>(count);

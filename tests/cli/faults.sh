@@ -5,7 +5,7 @@
 # or the summary), SIGINT/SIGTERM mid-run. Each must give a message naming the file and the reason, exit
 # non-zero, leave no half-written and no temporary file, and leave an existing output byte for byte.
 set -uo pipefail
-VCRF=${VCRF:?set VCRF to the vcrf binary}
+VCRF=$(realpath "${VCRF:?set VCRF to the vcrf binary}")
 ROOT=${ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 work=$(mktemp -d)
 mounts=()
@@ -15,6 +15,11 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
+cd "$work"  # a writer that took '-' for a file name would leave it here
+# The devices are reached through links in $work: a writer that renamed a temporary file over its target
+# (as vcrf did before) replaces the link, never /dev/full or /dev/stdout themselves (it did, as root).
+ln -s /dev/full "$work/full.dev"
+ln -s /dev/stdout "$work/stdout.dev"
 failures=0
 fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 ok() { echo "ok   $*"; }
@@ -109,8 +114,9 @@ fi
 
 # A full disk: /dev/full fails every write with ENOSPC.
 for kind in "${single[@]}"; do
-  run_writer "$kind" /dev/full; rc=$?
-  expect_failure "$kind: /dev/full" "'/dev/full': no space left on device" "$work" $rc
+  run_writer "$kind" "$work/full.dev"; rc=$?
+  expect_failure "$kind: /dev/full" "'$work/full.dev': no space left on device" "$work" $rc
+  [ -c "$work/full.dev" ] || { fail "$kind: /dev/full: replaced the link to the device"; rm -f "$work/full.dev"; ln -s /dev/full "$work/full.dev"; }
 done
 # A full tmpfs: the temporary file cannot be written; the existing output stays, no temporary file is left.
 if [ "$(id -u)" -eq 0 ] && mkdir "$work/full" && mount -t tmpfs -o size=64k tmpfs "$work/full" 2> /dev/null; then
@@ -147,7 +153,7 @@ closed_pipe "plan --out - --format gcode" "'-' (standard output): broken pipe" \
   "$VCRF" plan "${small[@]}" --out - --format gcode --machine "$machine"
 closed_pipe "post --out - --format apt" "'-' (standard output): broken pipe" \
   "$VCRF" post --toolpath "$work/small.csv" --format apt --out -
-closed_pipe "plan --out /dev/stdout" "'/dev/stdout': broken pipe" "$VCRF" plan "${small[@]}" --format json --out /dev/stdout
+closed_pipe "plan --out /dev/stdout" "'$work/stdout.dev': broken pipe" "$VCRF" plan "${small[@]}" --format json --out "$work/stdout.dev"
 # Into head -c 1: a mesh far larger than the pipe holds, so the writer meets the closed end for sure.
 "$VCRF" tessellate --surface convex --cells 200 --format stl-ascii --out - 2> "$work/stderr" | head -c 1 > /dev/null
 rc=${PIPESTATUS[0]}
@@ -181,7 +187,14 @@ interrupt() {  # interrupt NAME SIGNAL DELAY TARGET COMMAND...
   local name=$1 sig=$2 delay=$3 target=$4
   shift 4
   "$@" > /dev/null 2> "$work/stderr" &
-  local pid=$!
+  local pid=$! bit=$((1 << ($(kill -l "$sig") - 1))) mask=0 waited=0
+  # From when vcrf catches the signal (its first statement; /proc says so): before that the process is
+  # still being loaded and dies by the signal's default action, with nothing to say and nothing written.
+  while [ $waited -lt 200 ]; do
+    mask=$(awk '/^SigCgt:/ {print $2}' "/proc/$pid/status" 2> /dev/null) || break
+    [ -n "$mask" ] && (( 0x$mask & bit )) && break
+    sleep 0.05; waited=$((waited + 1))
+  done
   sleep "$delay"
   kill -s "$sig" $pid
   wait $pid
@@ -192,7 +205,7 @@ interrupt() {  # interrupt NAME SIGNAL DELAY TARGET COMMAND...
   intact "$target" "$name"
 }
 for sig in INT TERM; do
-  for delay in 0.2 0.6; do
+  for delay in 0.1 0.5; do
     old "$work/long.csv"
     interrupt "plan, SIG$sig after $delay s" $sig $delay "$work/long.csv" "$VCRF" plan --out "$work/long.csv" --threads 1
   done

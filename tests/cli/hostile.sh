@@ -86,5 +86,20 @@ expect_success "plan on the part lifted 1000 mm" 300 plan --surface "$work/lifte
 expect_success "verify --simulate 1000 mm up" 300 verify --surface "$work/lifted.json" --toolpath "$work/lifted.csv" --simulate
 expect_success "export 1000 mm up" 300 export --surface "$work/lifted.json" --toolpath "$work/lifted.csv" --out-dir "$work/view" -q
 
+# Loops that stepped in floating point (issue 10 item 8), each reached from the command line:
+# - the stations of a pass were allocated whatever their count: --overhang 1e9 asked evenly_spaced for
+#   1e9 stations (2.1 GB and std::bad_alloc after 50 s under a 4 GB limit); now refused at once.
+expect_refusal "--overhang 1e9: more stations than a footprint may have" "more than 5e+07" plan --overhang 1e9 --out "$work/out.csv"
+# - the lowest point along a mesh edge, by golden section `while (b - a > tol)`: with --drop-tolerance
+#   1e-13 the tolerance on [0, 1] fell below the spacing of doubles and the bracket stopped shrinking
+#   (no end after 120 s); now at most kMaxGoldenSectionSteps.
+expect_success "mesh plan with --drop-tolerance 1e-13 ends" 120 plan --surface "$(dirname "$0")/../../meshes/convex-coarse.stl" \
+  --positions-only --x-start 70 --x-end 72 --y-start 70 --y-end 72 --side-step 2 --forward-step 2 --drop-tolerance 1e-13 \
+  --tilt-tolerance 1e-13 --threads 1 --out "$work/mesh_tol.csv" -q
+# - the side step bracketed by safeguarded false position `while (fail - ok > tolerance)`: with
+#   --scallop-step-tolerance 1e-300 no end after 300 s; now it ends when doubles cannot split the bracket.
+expect_success "--scallop-step-tolerance 1e-300 ends" 300 plan --x-start 60 --x-end 80 --y-start 60 --y-end 64 --scallop 0.05 \
+  --scallop-step-tolerance 1e-300 --threads 1 --out "$work/scallop_tol.csv" -q
+
 if [ $failures -ne 0 ]; then echo "$failures hostile-input case(s) failed"; exit 1; fi
 echo "all hostile-input cases passed"

@@ -108,22 +108,35 @@ std::string message_of(F&& write) {
   return "";
 }
 
+/// A link to /dev/full in a fresh directory: a writer that renamed over its target would replace the
+/// link, not the device (the old writer, run as root, replaced /dev/full itself with a regular file).
+std::filesystem::path full_device_link(const std::string& name) {
+  const auto dir = fresh_dir(name);
+  std::filesystem::create_symlink("/dev/full", dir / "full");
+  return dir / "full";
+}
+
 // Issue 10 item 7: a full disk. /dev/full fails every write with ENOSPC; the message names the target and
-// the reason (the old writer renamed a temporary file over /dev/full's name and said nothing).
+// the reason (the old writer renamed a temporary file over the name and said nothing).
 TEST(FaultWhileWriting, FullDiskNamesTheTargetAndTheReason) {
-  const std::string m = message_of([] { write_file_atomically("/dev/full", "a toolpath\n"); });
-  EXPECT_NE(m.find("'/dev/full': no space left on device"), std::string::npos) << m;
+  const auto full = full_device_link("full_disk");
+  const std::string m = message_of([&] { write_file_atomically(full, "a toolpath\n"); });
+  EXPECT_NE(m.find("'" + full.string() + "': no space left on device"), std::string::npos) << m;
+  EXPECT_TRUE(std::filesystem::is_symlink(full));
+  std::filesystem::remove_all(full.parent_path());
 }
 
 TEST(FaultWhileWriting, FullDiskStopsAStreamedWriteAtItsFirstFailedWrite) {
+  const auto full = full_device_link("full_stream");
   long written = 0;
   const std::string m = message_of([&] {
-    write_file_atomically("/dev/full", [&](std::ostream& out) {
+    write_file_atomically(full, [&](std::ostream& out) {
       for (; written < 10'000'000; ++written) out << "G1 X1.0000 Y2.0000 Z3.0000\n";
     });
   });
   EXPECT_NE(m.find("no space left on device"), std::string::npos) << m;
   EXPECT_LT(written, 10'000'000);  // the writer was stopped, not left to run into a dead stream
+  std::filesystem::remove_all(full.parent_path());
 }
 
 TEST(FaultWhileWriting, TargetThatIsADirectoryIsRefusedAndUntouched) {
