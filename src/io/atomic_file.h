@@ -34,7 +34,8 @@ void require_writable(const std::filesystem::path& target);
 
 /// Several files written all or none: add() writes each to its temporary file, commit() renames them all
 /// over their targets (SIGINT, SIGTERM and SIGHUP held back meanwhile, so an interrupt comes after the
-/// last rename, never between two). Files not committed (an exception before commit, the object
+/// last rename, never between two; held back for the calling thread: vcrf's worker threads are joined
+/// before anything is written). Files not committed (an exception before commit, the object
 /// destroyed) are removed; no target is touched before commit().
 class StagedFiles {
  public:
