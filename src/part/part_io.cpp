@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
+#include "io/face_json.h"
 #include "io/file_reading.h"
 #include "part/part_json.h"
 #include "vcrf/bezier_patch.h"
@@ -27,7 +30,7 @@ Part load_part(const std::string& spec, const PartLoadOptions& options) {
   if (!reason.empty())
     throw InputError("cannot read surface '" + spec + "': " + reason +
                      " (and not a built-in name: convex, concave, saddle)");
-  return part_from_json(read_whole_file(spec, "surface"), spec);
+  return part_from_document(json_document_in_file(spec, "surface"), spec);
 }
 
 }  // namespace vcrf

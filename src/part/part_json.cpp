@@ -8,7 +8,10 @@
 namespace vcrf {
 
 Part part_from_json(const std::string& text, const std::string& origin) {
-  const nlohmann::json doc = json_document(text, origin);
+  return part_from_document(json_document(text, origin), origin);
+}
+
+Part part_from_document(const nlohmann::json& doc, const std::string& origin) {
   if (!doc.is_object()) throw InputError(origin + ": expected a JSON object with a \"type\"");
   const auto type = doc.find("type");
   if (type == doc.end() || !type->is_string())

@@ -4,6 +4,7 @@
 // feeds text directly.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "vcrf/part.h"
@@ -14,5 +15,7 @@ namespace vcrf {
 /// @throw InputError for malformed JSON, a missing or unknown "type", and whatever the face readers
 /// (io/face_json.h) refuse.
 [[nodiscard]] Part part_from_json(const std::string& text, const std::string& origin);
+/// As part_from_json, from the parsed document (load_part parses the file as a stream).
+[[nodiscard]] Part part_from_document(const nlohmann::json& doc, const std::string& origin);
 
 }  // namespace vcrf
