@@ -15,6 +15,8 @@ add_executable(vcrf
   vcrf/progress_display.cpp
   vcrf/cli_bench.cpp
   vcrf/bench_workloads.cpp
+  vcrf/cli_baselines.cpp
+  vcrf/baseline_rows.cpp
   vcrf/cli_post.cpp
   vcrf/post_args.cpp)
 target_include_directories(vcrf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -35,6 +35,8 @@ add_library(vcrf_core
   motion/links.cpp
   motion/plan_motion.cpp
   motion/adaptive_side_step.cpp
+  motion/uniform_side_step.cpp
+  motion/ball_side_step.cpp
   verify/motion.cpp
   motion/segment_refinement.cpp
   verify/penetration.cpp

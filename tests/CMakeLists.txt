@@ -42,6 +42,8 @@ add_executable(vcrf_tests
   simulate/part_simulate_test.cpp
   simulate/ridge_test.cpp
   motion/adaptive_side_step_test.cpp
+  motion/uniform_side_step_test.cpp
+  motion/ball_side_step_test.cpp
   io/viewer_export_test.cpp
   sweep/sweep_grid_test.cpp
   sweep/sweep_shard_test.cpp

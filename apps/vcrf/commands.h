@@ -11,6 +11,7 @@ int run_verify(const std::vector<std::string>& args);
 int run_tessellate(const std::vector<std::string>& args);
 int run_compare(const std::vector<std::string>& args);
 int run_bench(const std::vector<std::string>& args);
+int run_baselines(const std::vector<std::string>& args);
 int run_post(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
 int run_plot(const std::vector<std::string>& args);

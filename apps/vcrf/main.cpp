@@ -17,6 +17,7 @@ Usage:
   vcrf tessellate [opts]  write a Bézier surface as a triangle mesh (STL binary or ASCII, OBJ)
   vcrf compare [options]  plan one footprint on two or more surfaces and tabulate the differences
   vcrf bench [options]    time named workloads against the paper-faithful full-grid baseline
+  vcrf baselines [opts]   passes and cutting length each strategy needs for a scallop target
   vcrf post   [options]   write a toolpath as APT CL data or as 5-axis G-code for a machine file
   vcrf export [options]   write the part, tool positions, contacts and simulated surface for ParaView/MeshLab
   vcrf plot   [options]   draw the contacts (the paper's Figure 10) and the simulated surface as PNG
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (command == "tessellate") return run_tessellate(args);
     if (command == "compare") return run_compare(args);
     if (command == "bench") return run_bench(args);
+    if (command == "baselines") return run_baselines(args);
     if (command == "post") return run_post(args);
     if (command == "export") return run_export(args);
     if (command == "plot") return run_plot(args);
