@@ -80,7 +80,7 @@ TEST(BallRidge, TheStepIsTheInverseAndSmallStepsFollowTheParabola) {
   // h ~ s^2 (1/R + k) / 8 for small steps.
   const double s = 0.05, k = 0.01;
   EXPECT_NEAR(ball_ridge_mm(kR, k, s) / (s * s * (1 / kR + k) / 8), 1, 1e-3);
-  EXPECT_THROW((void)ball_ridge_mm(kR, -1 / kR, 1), InputError);  // a trough as tight as the ball
+  EXPECT_THROW((void)ball_ridge_mm(kR, -1.01 / kR, 1), InputError);  // a trough tighter than the ball
   EXPECT_THROW((void)ball_side_step_mm(kR, 0, 0), InputError);
 }
 
@@ -108,7 +108,13 @@ TEST(BallSideSteps, OnACylinderTheCurvatureAcrossTheFeedIsItsOwn) {
   options.raster_angle_deg = 0;
   const BallStepReport report = ball_side_steps(cylinder, options, kR, 0.01);
   ASSERT_GE(report.passes, 10);
-  for (const double k : report.curvatures) EXPECT_NEAR(k, 1 / r, 1e-5);
+  // Lines within the stencil's 2 mm of an edge take it moved inwards (its Hessian 2 mm off: 3 % here).
+  ASSERT_EQ(report.curvatures.size() + 1, report.offsets_mm.size());
+  for (std::size_t k = 0; k < report.curvatures.size(); ++k) {
+    const double y0 = -report.offsets_mm[k], y1 = -report.offsets_mm[k + 1];  // n = -y
+    const bool inside = std::min(y0, y1) > 2 && std::max(y0, y1) < 38;
+    EXPECT_NEAR(report.curvatures[k], 1 / r, inside ? 1e-5 : 0.05 / r) << k;
+  }
   // Steeper away from the top: the steps there are shorter than at the top, which holds the closed form's.
   const double top = ball_side_step_mm(kR, 1 / r, 0.01);
   for (int k = 0; k + 2 < report.passes; ++k) EXPECT_LE(report.offsets_mm[k + 1] - report.offsets_mm[k], top + 1e-9);

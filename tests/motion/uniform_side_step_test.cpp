@@ -43,7 +43,9 @@ TEST(UniformSideStep, OnAPlaneTheLargestStepThatHoldsIsTheClosedFormOne) {
     EXPECT_GT(r.cutting_length_mm, 5 * 19.9);
     // Every step tried is judged as the closed form says.
     for (const UniformStepTrial& t : r.trials)
-      if (std::abs(t.step_mm - best) > 1e-6) EXPECT_EQ(t.held, t.step_mm < best) << h << " " << t.step_mm;
+      if (std::abs(t.step_mm - best) > 1e-6) {
+        EXPECT_EQ(t.held, t.step_mm < best) << h << " " << t.step_mm;
+      }
   }
 }
 
