@@ -33,7 +33,8 @@ struct UniformStepReport {
 };
 
 /// Finds the largest uniform side step s whose passes (the first line where the scallop search puts its
-/// first, then every s across, the last on the far edge) keep every neighbouring ridge, measured as
+/// first, then every s across, the last on the far edge, or where a line first cuts moving in from it by
+/// 0.5 mm steps, as the first) keep every neighbouring ridge, measured as
 /// plan_motion_for_scallop measures it (same sections, earlier passes swept, the last pass's own strip),
 /// at or below scallop.target_mm: from `first_step_mm` (0: half the tool's width) the step grows by 10 %
 /// while it holds (or halves while it does not) until the answer is bracketed, then the bracket is

@@ -61,6 +61,15 @@ class UniformJudge {
     }
     if (first_.segments.empty())
       throw InputError("no cutting segment remains near the region's first edge: every station is off the part or on its edge");
+    // The last line likewise, moved in from the far edge while it cuts nothing (the scallop search ends
+    // where its trials stop cutting the same way): a raster whose last lines cut nothing would leave
+    // the strip before them unjudged.
+    last_line_ = extent_.hi;
+    last_ = plan_line(last_line_);
+    for (double inset = kFirstInsetMm; last_.segments.empty() && inset <= max_step_ / 2; inset += kFirstInsetMm) {
+      last_line_ = std::max(first_line_, extent_.hi - inset);
+      last_ = plan_line(last_line_);
+    }
   }
 
   [[nodiscard]] double max_step() const { return max_step_; }
@@ -70,10 +79,10 @@ class UniformJudge {
   UniformRaster judge(double step, bool stop_at_failure) {
     UniformRaster out;
     const double target = scallop_.target_mm;
-    const std::vector<double> lines = first_line_ < extent_.hi ? evenly_spaced(first_line_, extent_.hi, step)
+    const std::vector<double> lines = first_line_ < last_line_ ? evenly_spaced(first_line_, last_line_, step)
                                                                : std::vector<double>{first_line_};
     for (std::size_t k = 0; k < lines.size(); ++k) {
-      RefinedPasses pass = k == 0 ? first_ : plan_line(lines[k]);
+      RefinedPasses pass = k == 0 ? first_ : k + 1 == lines.size() ? last_ : plan_line(lines[k]);
       if (pass.segments.empty()) continue;  // a line that cuts nothing: its neighbours are paired
       renumber(pass, static_cast<int>(out.passes.size()));
       if (!out.passes.empty()) {
@@ -123,8 +132,8 @@ class UniformJudge {
   RasterFrame frame_;
   RidgeOptions ridge_;
   AcrossExtent extent_;
-  double max_step_ = 0, first_line_ = 0;
-  RefinedPasses first_;
+  double max_step_ = 0, first_line_ = 0, last_line_ = 0;
+  RefinedPasses first_, last_;
   int planned_ = 0;
 };
 
