@@ -12,4 +12,4 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 # sanitizers with no hostile input (the unit tests cover the same code). The documented commands
 # (docs_commands) and the STEP/IGES CLI script (its sample writer is not built here) are left out too.
 ctest --test-dir build-asan --output-on-failure -j2 \
-  -E '^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body)|docs_commands)$'
+  -E '^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body|baselines)|docs_commands)$'
