@@ -29,6 +29,10 @@ add_library(vcrf_core
   planner/full_grid.cpp
   planner/axial_clearance.cpp
   planner/plan_execution.cpp
+  planner/orientation/orientation_rule.cpp
+  planner/orientation/across_feed.cpp
+  planner/orientation/curvature_matched.cpp
+  planner/orientation/oriented_drop.cpp
   motion/part_region.cpp
   motion/raster_layout.cpp
   motion/cut_segments.cpp

@@ -64,6 +64,7 @@ std::string shared_settings(const po::variables_map& vm, const SweepSettings& se
        << ";verify-tolerance=" << settings.verify.tolerance_mm << ";verify-spacing=" << settings.verify.sample_spacing_mm
        << ";scale=" << mesh.scale << ";mesh-index=" << mesh.mesh_index;
   if (settings.simulate) text << ";simulate-grid=" << settings.simulation.grid_mm;
+  if (settings.orientation != "paper") text << ";orientation=" << settings.orientation;  // paper: ids as before
   return text.str();
 }
 
@@ -117,6 +118,8 @@ int run_sweep(const std::vector<std::string>& args) {
       ("sample-spacing", decimal_value(&settings.sample_spacing_mm),
        "spacing of the planner's coarse surface samples, mm")
       ("max-tilt", decimal_value(&settings.max_tilt_deg), "largest tilt searched, degrees")
+      ("orientation", po::value(&settings.orientation)->default_value(settings.orientation),
+       "the planner's orientation policy: paper, across-feed or curvature-matched (vcrf plan --orientation)")
       ("threads", po::value(&settings.threads)->default_value(settings.threads),
        "planner threads per run (0: one per CPU this process may run on)")
       ("verify-tolerance", decimal_value(&settings.verify.tolerance_mm),

@@ -1,6 +1,7 @@
 #include "plan_args.h"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "vcrf/error.h"
@@ -16,6 +17,12 @@ TiltSense sense_from_string(const std::string& s) {
   if (s == "positive") return TiltSense::Positive;
   if (s == "negative") return TiltSense::Negative;
   throw InputError("unknown --sense '" + s + "' (known: smaller, positive, negative)");
+}
+
+OrientationPolicy orientation_from_string(const std::string& s) {
+  for (OrientationPolicy p : {OrientationPolicy::Paper, OrientationPolicy::AcrossFeed, OrientationPolicy::CurvatureMatched})
+    if (s == to_string(p)) return p;
+  throw InputError("unknown --orientation '" + s + "' (known: paper, across-feed, curvature-matched)");
 }
 
 PassAxis pass_axis_from_string(const std::string& s) {
@@ -82,6 +89,8 @@ MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& a) {
   m.forward_step_mm = a.footprint.forward_step;
   m.zigzag = a.footprint.zigzag;
   if (!vm.count("raster-angle")) m.raster_angle_deg = a.footprint.axis == PassAxis::Y ? 90 : 0;
+  const double raster = m.raster_angle_deg * std::numbers::pi / 180;  // the orientation policies lean along it
+  a.options.orientation.feed_direction = Vec2(std::cos(raster), std::sin(raster));
   const bool rectangle = vm.count("x-start") || vm.count("x-end") || vm.count("y-start") || vm.count("y-end");
   if (!a.boundary.empty() + !a.boundary_file.empty() + rectangle > 1)
     throw InputError("give one boundary: --boundary, --boundary-file or the --x-start .. --y-end rectangle");
@@ -130,6 +139,10 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
       ("sense", po::value(&a.sense)->default_value(a.sense),
        "rotation sense about the pseudo-insert axis: smaller (the smaller |tilt|), positive (lowers the "
        "side of the tool opposite P), negative")
+      ("orientation", po::value(&a.orientation)->default_value(a.orientation),
+       "plane the tool tilts in: paper (vertical drop, the vertical plane through P), across-feed (leant across "
+       "the passes: the second contact lands across the feed) or curvature-matched (leant along the passes, "
+       "rolled until the tool's cross-feed curvature matches the surface's); docs/scallop.md")
       ("starts", po::value(&opt.starts_per_search)->default_value(opt.starts_per_search),
        "lowest discrete local minima of the samples refined per search")
       ("mesh-model", po::value(&a.mesh_model)->default_value(a.mesh_model),
@@ -148,10 +161,12 @@ std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanA
                                               const Box3& part_bounds) {
   FootprintSpec& fp = a.footprint;
   a.options.sense = sense_from_string(a.sense);
+  a.options.orientation.policy = orientation_from_string(a.orientation);
   if (a.strategy == "refined") a.options.strategy = PlanStrategy::Refined;
   else if (a.strategy == "full-grid") a.options.strategy = PlanStrategy::FullGrid;
   else throw InputError("unknown --strategy '" + a.strategy + "' (known: refined, full-grid)");
   fp.axis = pass_axis_from_string(a.pass_direction);
+  a.options.orientation.feed_direction = fp.axis == PassAxis::Y ? Vec2(0, 1) : Vec2(1, 0);
   if (!built_in) {
     const FootprintSpec over = footprint_over(part_bounds);
     const bool along_y = fp.axis == PassAxis::Y;

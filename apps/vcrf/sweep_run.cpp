@@ -44,6 +44,7 @@ SweepOutcome run_sweep_case(const SweepRun& run, const Part& part, const PartSur
   plan_args.options.drop_tolerance_mm = run.drop_tolerance_mm;
   plan_args.options.tilt_tolerance_deg = run.tilt_tolerance_deg;
   plan_args.options.max_tilt_deg = settings.max_tilt_deg;
+  plan_args.orientation = settings.orientation;
   plan_args.footprint.side_step = run.side_step;
   plan_args.footprint.forward_step = run.forward_step;
   plan_args.threads = settings.threads;

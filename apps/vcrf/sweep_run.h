@@ -2,6 +2,8 @@
 // toolpath with the independent verifier, timing both.
 #pragma once
 
+#include <string>
+
 #include "cli_common.h"
 #include "vcrf/plan_execution.h"
 #include "vcrf/sweep_csv.h"
@@ -15,6 +17,7 @@ namespace vcrf::cli {
 struct SweepSettings {
   double sample_spacing_mm = 1.0;  ///< the planner's coarse samples
   double max_tilt_deg = 60;
+  std::string orientation = "paper";  ///< the planner's orientation policy (--orientation of vcrf plan)
   int threads = 0;  ///< 0: one per CPU this process may run on
   VerifyOptions verify;
   bool simulate = false;  ///< also simulate each run's swept surface (the simulated_scallop_mm column)

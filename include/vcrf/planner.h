@@ -9,6 +9,7 @@
 
 #include "vcrf/cutter.h"
 #include "vcrf/footprint.h"
+#include "vcrf/orientation_policy.h"
 #include "vcrf/part_surface.h"
 #include "vcrf/plan_execution.h"
 #include "vcrf/tool_body.h"
@@ -47,6 +48,9 @@ struct PlanOptions {
   /// The tool's body, shank and holder: a cut pose that would put a sample of the part deeper than
   /// drop_tolerance_mm inside one of them gets status BodyCollision (docs/cutters.md, "The tool body").
   ToolBody body;
+  /// The plane the tool tilts in (docs/scallop.md, "Orientation policies"); Paper: the vertical drop and
+  /// the vertical plane through P. The other policies roll in the positive sense whatever `sense` says.
+  OrientationOptions orientation;
 };
 
 /// One cut position and how it was reached.

@@ -38,7 +38,26 @@ double turn_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b)
 /// The axis of `planned` turned back about its pseudo-insert axis to the tilt magnitude c (radians): the
 /// pivot axis is horizontal, so the axis stays in the vertical plane through the planned one, at angle
 /// c from the vertical (t' = t cos c - e sin c with e horizontal; docs/method.md, "Frames").
+/// Under an orientation policy (docs/scallop.md) tilt 0 is not vertical: the axis turns back about the
+/// pivot axis e x t, e the unit direction from the axis towards P across it, by planned tilt - c.
 Vec3 axis_at(const ToolPosition& planned, double c) {
+  if (planned.p1 && planned.tilt_deg != 0) {
+    const Vec3 d = *planned.p1 - planned.tip;
+    const Vec3 radial = d - d.dot(planned.axis) * planned.axis;
+    const double b = planned.tilt_deg * kDeg;
+    if (radial.norm() > 0) {
+      const Vec3 e = radial.normalized();
+      const Vec3 untilted = planned.axis * std::cos(b) + e * std::sin(b);
+      // |untilted - z| below which the pose is the paper's (vertical drop): its own formula below. A pose
+      // touched again on a mesh (smooth model) has p1 moved to its counterpart, ~1e-4 off; a policy's
+      // untilted axis this close to vertical turns in the vertical plane to within this angle too.
+      constexpr double kVertical = 1e-3;
+      if ((untilted - Vec3::UnitZ()).norm() > kVertical) {
+        const double back = b - std::copysign(c, b);
+        return (planned.axis * std::cos(back) + e * std::sin(back)).normalized();
+      }
+    }
+  }
   const Vec2 h = planned.axis.head<2>();
   const double n = h.norm();
   if (n == 0 || c == 0) return Vec3(0, 0, 1);

@@ -10,6 +10,7 @@
 #include "planner/body_clearance.h"
 #include "planner/full_grid.h"
 #include "planner/local_tilt_limit.h"
+#include "planner/orientation/oriented_drop.h"
 #include "planner/parallel_chunks.h"
 #include "planner/pivot_frame.h"
 #include "planner/surface_search.h"
@@ -69,6 +70,7 @@ struct Planner::Workspace {
   std::vector<double> turn[2];      // each selected sample's circular-ray turn, positive and negative sense
   std::vector<int> body_ids;        // samples within reach of the tool's body
   AxialTouchScratch touch;          // for the final touch on an exact surface (smooth models of meshes)
+  AxialTouchScratch oriented;       // for the drop along an orientation policy's axis
   explicit Workspace(int samples) : by_sample(samples, kInf) {}
 };
 
@@ -101,6 +103,9 @@ struct Planner::Impl {
       surface.clearance_surface() ? std::make_unique<IndexedSurface>(*surface.clearance_surface()) : nullptr;
   // The surface axial gaps are measured on: the exact one, else the planning surface with its own index.
   ExactSurface gap_surface() const { return exact ? exact->view : ExactSurface{surface, index, neighbours}; }
+
+  // The orientation policy's rule (nullptr: the paper's vertical drop and frame).
+  std::unique_ptr<OrientationRule> orientation = make_orientation_rule(opt.orientation.policy);
 
   // The tool's body, shank and holder, bottom up (vcrf/tool_body.h).
   std::vector<ToolCylinder> body = opt.body.cylinders(cutter);
@@ -148,10 +153,18 @@ Planner::Planner(const PartSurface& surface, const Cutter& cutter, const PlanOpt
     msg << "full-grid spacing must be a non-negative number of mm (0: from the drop tolerance)";
   else if (options.starts_per_search < 1 || options.starts_per_search > kMaxStartsPerSearch)
     msg << "starts per search must be 1 to " << kMaxStartsPerSearch << ", got " << options.starts_per_search;
+  else if (options.orientation.policy != OrientationPolicy::Paper && options.strategy == PlanStrategy::FullGrid)
+    msg << "the " << to_string(options.orientation.policy)
+        << " orientation runs on the refined strategy only (full-grid is the paper's baseline)";
+  else if (options.orientation.policy != OrientationPolicy::Paper &&
+           !(options.orientation.feed_direction.allFinite() && options.orientation.feed_direction.norm() > 0))
+    msg << "the feed direction of an orientation policy must be a finite, non-zero XY vector";
   if (!msg.str().empty()) throw InputError(msg.str());
   if (surface.samples().size() == 0) throw InputError("the surface has no samples");
   options.body.validate(cutter);
-  impl_ = std::make_unique<Impl>(surface, cutter, options);
+  PlanOptions settled = options;
+  if (settled.orientation.policy != OrientationPolicy::Paper) settled.orientation.feed_direction.normalize();
+  impl_ = std::make_unique<Impl>(surface, cutter, settled);
 }
 
 Planner::~Planner() = default;
@@ -306,7 +319,9 @@ ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
     throw InputError(msg.str());
   }
   if (tilt_deg == pos.tilt_deg) return pos;
-  const std::optional<PivotFrame> frame = pivot_frame(im.cutter, pos.footprint, pos.drop_z + im.cutter.ri, *pos.p1);
+  // Under an orientation policy tilt 0 is the pose dropped along the policy's axis, not the vertical one.
+  const std::optional<PivotFrame> frame = im.orientation ? untilted_frame(im.cutter, pos)
+                                                         : pivot_frame(im.cutter, pos.footprint, pos.drop_z + im.cutter.ri, *pos.p1);
   if (!frame) throw InputError(msg.str() + "its first contact has no pseudo-insert to turn about");
   ToolPosition out = pos;
   apply_tilt(im.cutter, *frame, tilt_deg * kDeg, out);
@@ -378,8 +393,24 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   const bool several_faces = surface.face_count() > 1;
   if (several_faces) pos.p1_face = p.face;
 
-  // 2. The pseudo-insert through P. A bull-nose touching with its flat bottom has none.
-  const std::optional<PivotFrame> pivot = pivot_frame(cutter, xy, centre_z, p.p);
+  // 2. The pseudo-insert through P. A bull-nose touching with its flat bottom has none. Under an
+  //    orientation policy the tool is first dropped again along the policy's axis, and P is its contact.
+  std::optional<PivotFrame> pivot = pivot_frame(cutter, xy, centre_z, p.p);
+  if (orientation) {
+    const std::optional<OrientedDrop> leant =
+        drop_along_policy_axis(ExactSurface{surface, index, neighbours}, cutter, *orientation,
+                               opt.orientation.feed_direction, pos.tip, p.p, contact_normal(pivot, p.p), step_stop_mm,
+                               work.oriented);
+    if (leant) {
+      report.evaluations += leant->evaluations;
+      p = leant->p;
+      pivot = leant->frame;
+      pos.p1 = p.p;
+      pos.tip = leant->tip;
+      pos.axis = leant->axis;
+      if (several_faces) pos.p1_face = p.face;
+    }
+  }
   if (!pivot) {
     pos.status = ContactStatus::FlatContact;
     return report;
@@ -452,7 +483,8 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   };
   std::optional<Choice> best;
   for (int k = 0; k < 2; ++k) {
-    if ((opt.sense == TiltSense::Positive && k == 1) || (opt.sense == TiltSense::Negative && k == 0)) continue;
+    const TiltSense sense = orientation ? TiltSense::Positive : opt.sense;  // a policy rolls towards the normal
+    if ((sense == TiltSense::Positive && k == 1) || (sense == TiltSense::Negative && k == 0)) continue;
     const SenseOutcome& s = senses[k];
     // A separate contact within the tilt tolerance of P's limit is a tie; it counts as two contacts.
     const bool two = s.separate <= s.limit + opt.tilt_tolerance_deg * kDeg;
