@@ -22,6 +22,7 @@ add_executable(vcrf_tests
   planner/parallel_plan_test.cpp
   planner/retilt_and_axial_gap_test.cpp
   planner/tool_body_test.cpp
+  planner/orientation_policy_test.cpp
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
@@ -89,6 +90,8 @@ add_test(NAME cli_file_errors
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_errors.sh)
 add_test(NAME cli_scallop
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scallop.sh)
+add_test(NAME cli_orientation
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/orientation.sh)
 add_test(NAME cli_compare
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh)
 # Every vcrf command shown in README.md, docs/*.md and meshes/README.md runs (tests/cli/docs_commands.py

@@ -6,10 +6,12 @@
 namespace vcrf {
 namespace {
 
-/// Times the rule is asked again at the contact its axis found: the first ask uses the normal where the
-/// vertical tool touched, up to 2 Ro away; once more at the new contact leaves the pivot axis within a
-/// hair of the policy's direction on the paper's patches (the normal turns by ~0.05 deg over the move).
-constexpr int kRuleRefits = 2;
+/// The rule is asked again at the contact its axis found, and the tool dropped again along the new axis,
+/// until the axis settles: the first ask uses the normal where the vertical tool touched, up to 2 Ro
+/// away; each drop moves the contact less. The last drop is kept whether or not it settled: it is exact and gouge-free either way,
+/// only its frame lies a little off the policy's direction.
+constexpr int kMaxDrops = 12;
+constexpr double kAxisSettled = 1e-7;  // radians between the axis dropped along and the rule's next one
 
 }  // namespace
 
@@ -37,27 +39,39 @@ std::optional<OrientedDrop> drop_along_policy_axis(const ExactSurface& surface, 
                                                    const Vec3& vertical_tip, const Vec3& p0, const Vec3& normal0,
                                                    double stop_mm, AxialTouchScratch& scratch) {
   if (scratch.by_sample.empty()) scratch.by_sample.assign(surface.surface.samples().size(), std::numeric_limits<double>::infinity());
-  Vec3 at = p0, normal = normal0;
+  std::optional<Vec3> axis = rule.drop_axis({p0, normal0, feed});
   std::optional<OrientedDrop> out;
   int evaluations = 0;
-  for (int fit = 0; fit < kRuleRefits; ++fit) {
-    const std::optional<Vec3> axis = rule.drop_axis({at, normal, feed});
-    if (!axis) return std::nullopt;
+  Vec3 history[3];
+  for (int drop = 0; drop < kMaxDrops && axis; ++drop) {
     ToolPosition pose;
     pose.kind = PositionKind::Cut;
     pose.axis = *axis;
     pose.tip = vertical_tip;
     const std::optional<AxialTouch> touch =
         touch_along_axis(surface, cutter, pose, stop_mm, scratch, AxialRefinement::InParametersThenOnElements);
-    if (!touch) return std::nullopt;
+    if (!touch) break;
     evaluations += touch->evaluations;
     pose.tip += touch->shift * pose.axis;
     const std::optional<PivotFrame> frame =
         pivot_frame_about(cutter, pose.tip + cutter.ri * pose.axis, pose.axis, touch->contact.p);
-    if (!frame) return std::nullopt;
+    if (!frame) break;
     out = OrientedDrop{pose.tip, pose.axis, touch->contact, *frame, evaluations};
-    at = touch->contact.p;
-    normal = contact_normal(frame, at);
+    axis = rule.drop_axis({touch->contact.p, contact_normal(frame, touch->contact.p), feed});
+    if (axis && std::atan2(axis->cross(pose.axis).norm(), axis->dot(pose.axis)) < kAxisSettled) break;
+    // The iteration converges linearly, slowly where the contact slides far for a small turn of the
+    // axis (a trough along the feed: the ratio is about 1 - (Ro + Ri) / rho). Every third axis is
+    // extrapolated from the last three along their dominant direction (Aitken's delta squared).
+    if (!axis) break;
+    history[drop % 3] = *axis;
+    if (drop % 3 == 2) {
+      const Vec3 d1 = history[1] - history[0], d2 = history[2] - history[1], dd = d2 - d1;
+      const double den = d2.dot(dd);
+      if (den != 0) {
+        const Vec3 jumped = history[2] - d2 * (d2.squaredNorm() / den);
+        if (jumped.allFinite() && jumped.norm() > 0) axis = jumped.normalized();
+      }
+    }
   }
   return out;
 }
