@@ -396,7 +396,7 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   // 2. The pseudo-insert through P. A bull-nose touching with its flat bottom has none. Under an
   //    orientation policy the tool is first dropped again along the policy's axis, and P is its contact.
   std::optional<PivotFrame> pivot = pivot_frame(cutter, xy, centre_z, p.p);
-  if (orientation) {
+  if (orientation && contact_normal(pivot, p.p).z() > 0) {
     const std::optional<OrientedDrop> leant =
         drop_along_policy_axis(ExactSurface{surface, index, neighbours}, cutter, *orientation,
                                opt.orientation.feed_direction, pos.tip, p.p, contact_normal(pivot, p.p), step_stop_mm,

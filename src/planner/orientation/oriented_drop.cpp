@@ -44,6 +44,10 @@ std::optional<OrientedDrop> drop_along_policy_axis(const ExactSurface& surface, 
   int evaluations = 0;
   Vec3 history[3];
   for (int drop = 0; drop < kMaxDrops && axis; ++drop) {
+    // The tool comes from above: an axis (or a contact normal, below) pointing down means the contact is
+    // not a point of the part's top the tool can lean on (a part's edge met by the insert's upper half);
+    // the caller then keeps the paper's vertical drop there.
+    if (!(axis->z() > 0)) return std::nullopt;
     ToolPosition pose;
     pose.kind = PositionKind::Cut;
     pose.axis = *axis;
@@ -57,7 +61,9 @@ std::optional<OrientedDrop> drop_along_policy_axis(const ExactSurface& surface, 
         pivot_frame_about(cutter, pose.tip + cutter.ri * pose.axis, pose.axis, touch->contact.p);
     if (!frame) break;
     out = OrientedDrop{pose.tip, pose.axis, touch->contact, *frame, evaluations};
-    axis = rule.drop_axis({touch->contact.p, contact_normal(frame, touch->contact.p), feed});
+    const Vec3 normal = contact_normal(frame, touch->contact.p);
+    if (!(normal.z() > 0)) return std::nullopt;
+    axis = rule.drop_axis({touch->contact.p, normal, feed});
     if (axis && std::atan2(axis->cross(pose.axis).norm(), axis->dot(pose.axis)) < kAxisSettled) break;
     // The iteration converges linearly, slowly where the contact slides far for a small turn of the
     // axis (a trough along the feed: the ratio is about 1 - (Ro + Ri) / rho). Every third axis is
