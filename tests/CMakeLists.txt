@@ -26,6 +26,7 @@ add_executable(vcrf_tests
   planner/warm_starts_test.cpp
   planner/final_check_test.cpp
   verify/exhaustive_search_test.cpp
+  planner/orientation_policy_test.cpp
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
@@ -110,6 +111,8 @@ add_test(NAME cli_scallop
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/scallop.sh)
 add_test(NAME cli_baselines
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/baselines.sh)
+add_test(NAME cli_orientation
+  COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/orientation.sh)
 add_test(NAME cli_compare
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh)
 # Every vcrf command shown in README.md, docs/*.md and meshes/README.md runs (tests/cli/docs_commands.py

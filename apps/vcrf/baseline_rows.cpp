@@ -22,6 +22,14 @@ PlanOptions vertical() {
   return o;
 }
 
+/// The curvature-matched orientation policy (docs/scallop.md, "Orientation policies"): the passes run
+/// along y (MotionOptions' default raster angle, 90 degrees), the policy's default feed direction.
+PlanOptions curvature_matched() {
+  PlanOptions o;
+  o.orientation.policy = OrientationPolicy::CurvatureMatched;
+  return o;
+}
+
 std::vector<Vec2> rectangle(double x0, double x1, double y0, double y1) {
   return {Vec2(x0, y0), Vec2(x1, y0), Vec2(x1, y1), Vec2(x0, y1)};
 }
@@ -34,6 +42,8 @@ std::vector<BaselineRow> baseline_rows() {
       {"today-adaptive", "(c) today's orientation, scallop-driven", BaselineMethod::AdaptiveSideStep, {}, ""},
       {"today-uniform", "(b) today's orientation, best uniform step", BaselineMethod::BestUniformSideStep, {},
        "today-adaptive"},
+      {"matched-adaptive", "(c') curvature-matched orientation, scallop-driven", BaselineMethod::AdaptiveSideStep,
+       curvature_matched(), ""},
       {"ball", "(d) ball-end mill R = Ro + Ri, closed form", BaselineMethod::BallClosedForm, {}, ""},
   };
 }

@@ -18,6 +18,7 @@ struct PlanArgs {
   std::string sense = "smaller";
   std::string pass_direction = "y";
   std::string strategy = "refined";
+  std::string orientation = "paper";
   std::string mesh_model = "exact";
   int threads = 0;  ///< 0: one per CPU this process may run on
   bool cold_starts = false;  ///< --cold-starts: no warm starts along a pass (PlanOptions::warm_starts off)

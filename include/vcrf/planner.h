@@ -9,6 +9,7 @@
 
 #include "vcrf/cutter.h"
 #include "vcrf/footprint.h"
+#include "vcrf/orientation_policy.h"
 #include "vcrf/part_surface.h"
 #include "vcrf/plan_execution.h"
 #include "vcrf/tool_body.h"
@@ -62,6 +63,9 @@ struct PlanOptions {
   /// or turned back to a lower tilt), else the position gets status Interference. Off only to measure
   /// what it costs and what it catches.
   bool check_poses = true;
+  /// The plane the tool tilts in (docs/scallop.md, "Orientation policies"); Paper: the vertical drop and
+  /// the vertical plane through P. The other policies roll in the positive sense whatever `sense` says.
+  OrientationOptions orientation;
 };
 
 /// One cut position and how it was reached.
