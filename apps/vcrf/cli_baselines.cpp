@@ -178,7 +178,7 @@ std::string number(const nlohmann::json& j, const char* key, const char* format,
 }
 
 void print_header() {
-  std::printf("%-13s %5s  %-44s %6s %9s %13s %9s %8s %5s %7s %8s\n", "part", "H mm", "row", "passes", "length m",
+  std::printf("%-13s %5s  %-50s %6s %9s %13s %9s %8s %5s %7s %8s\n", "part", "H mm", "row", "passes", "length m",
               "steps mm", "ridge max", "mean", "held", "planned", "seconds");
 }
 
@@ -187,7 +187,7 @@ void print_row(const nlohmann::json& j) {
   if (j.contains("uniform_step_mm")) steps = number(j, "uniform_step_mm", "%.2f");
   else if (j.contains("inner_step_min_mm"))
     steps = number(j, "inner_step_min_mm", "%.2f") + ".." + number(j, "inner_step_max_mm", "%.2f");
-  std::printf("%-13s %5s  %-44s %6d %9s %13s %9s %8s %5s %7s %8s\n", j["part"].get<std::string>().c_str(),
+  std::printf("%-13s %5s  %-50s %6d %9s %13s %9s %8s %5s %7s %8s\n", j["part"].get<std::string>().c_str(),
               number(j, "target_mm", "%.3g").c_str(), j["label"].get<std::string>().c_str(), j["passes"].get<int>(),
               number(j, "cutting_length_mm", "%.2f", 1e-3).c_str(), steps.c_str(), number(j, "ridge_max_mm", "%.4f").c_str(),
               number(j, "ridge_mean_mm", "%.4f").c_str(), j["held"].get<bool>() ? "yes" : "no",
