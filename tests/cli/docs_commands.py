@@ -50,12 +50,16 @@ import tempfile
 import time
 
 # Extra arguments that keep a documented command short, by subcommand: option -> value (None for a
-# flag, or a function of the command's words). Appended when the command does not give the option;
+# flag, or a function of the command's words, whose False means not added). Appended when the command
+# does not give the option;
 # an option listed in FORCED_ARGS replaces the command's own value.
 EXTRA_ARGS = {
     # The full bench takes tens of minutes (a 1M-triangle mesh, 100,000 positions) and even --quick
     # takes minutes on 2 busy cores: one repeat of one quick workload still runs every code path of
     # the command (table, baseline, accuracy series, --json).
+    # A sweep runs every run of its grid: a third of them (one shard) still runs every code path of the
+    # command (plan, verify, rows, CSV); `sweep merge` is left as written (False: not added).
+    "sweep": {"--shard": lambda words: False if len(words) > 2 and words[2] == "merge" else "0/3"},
     "bench": {"--quick": None, "--repeats": "1",
               "--workloads": lambda words: "scale-mesh-968" if "--scaling" in words else "paper-convex-torus"},
 }
@@ -168,6 +172,8 @@ def with_extra_args(command):
     extra = []
     for option, value in EXTRA_ARGS.get(sub, {}).items():
         text = value(words) if callable(value) else value
+        if text is False:
+            continue
         given = any(w == option or w.startswith(option + "=") for w in words)
         if given and option in FORCED_ARGS.get(sub, set()) and text is not None:
             command = re.sub(re.escape(option) + r"(=|\s+)\S+", option + " " + text, command)
