@@ -164,37 +164,35 @@ void add_scallop_provenance(const ScallopReport& s, ToolpathProvenance& p) {
   p.options["scallop.pass_offsets_mm"] = offsets;
 }
 
-/// Stations refused because the tool's body, shank or holder would meet the part: how many, and where
-/// the first is.
-void warn_of_body_collisions(const Toolpath& path, const MotionReport* motion) {
+/// Stations not cut for `status`: how many, and the first one's tip. A motion plan has counted them
+/// (its report); positions are counted here.
+struct Refused {
   int count = 0;
   std::optional<Vec3> first;
-  if (motion) {
-    count = motion->body_collisions;
-    first = motion->first_body_collision;
-  } else {
-    for (const ToolPosition& p : path.positions)
-      if (p.status == ContactStatus::BodyCollision && count++ == 0) first = p.tip;
-  }
-  int refused = 0;
-  std::optional<Vec3> first_refused;
-  if (motion) {
-    refused = motion->interferences;
-    first_refused = motion->first_interference;
-  } else {
-    for (const ToolPosition& p : path.positions)
-      if (p.status == ContactStatus::Interference && refused++ == 0) first_refused = p.tip;
-  }
-  if (refused > 0 && first_refused)
-    std::fprintf(stderr,
-                 "vcrf: warning: %d position%s not cut: the planner's final check found the part inside the cutter "
-                 "(status interference), the first with its tip at (%.6g, %.6g, %.6g)\n",
-                 refused, refused == 1 ? "" : "s", first_refused->x(), first_refused->y(), first_refused->z());
-  if (count == 0 || !first) return;
-  std::fprintf(stderr,
-               "vcrf: warning: %d position%s not cut: the tool's body, shank or holder would meet the part "
-               "(status body-collision), the first with its tip at (%.6g, %.6g, %.6g)\n",
-               count, count == 1 ? "" : "s", first->x(), first->y(), first->z());
+};
+
+Refused refused_positions(const Toolpath& path, ContactStatus status) {
+  Refused r;
+  for (const ToolPosition& p : path.positions)
+    if (p.status == status && r.count++ == 0) r.first = p.tip;
+  return r;
+}
+
+void warn_of_refused(const Refused& r, const char* why) {
+  if (r.count == 0 || !r.first) return;
+  std::fprintf(stderr, "vcrf: warning: %d position%s not cut: %s, the first with its tip at (%.6g, %.6g, %.6g)\n",
+               r.count, r.count == 1 ? "" : "s", why, r.first->x(), r.first->y(), r.first->z());
+}
+
+/// Stations refused because the planner's final check found the part inside the cutter, or because the
+/// tool's body, shank or holder would meet the part: how many, and where the first is.
+void warn_of_refused_stations(const Toolpath& path, const MotionReport* motion) {
+  const Refused interference = motion ? Refused{motion->interferences, motion->first_interference}
+                                      : refused_positions(path, ContactStatus::Interference);
+  const Refused body = motion ? Refused{motion->body_collisions, motion->first_body_collision}
+                              : refused_positions(path, ContactStatus::BodyCollision);
+  warn_of_refused(interference, "the planner's final check found the part inside the cutter (status interference)");
+  warn_of_refused(body, "the tool's body, shank or holder would meet the part (status body-collision)");
 }
 
 }  // namespace
@@ -255,7 +253,7 @@ int run_plan(const std::vector<std::string>& args) {
                                                            run, &motion, &scallop_report)
                                  : plan_motion(planner, *surface, cutter, motion_options, run, &motion);
   progress.finish();
-  if (!vm.count("quiet")) warn_of_body_collisions(path, positions_only ? nullptr : &motion);
+  if (!vm.count("quiet")) warn_of_refused_stations(path, positions_only ? nullptr : &motion);
   path.provenance = plan_provenance(cutter, surface_spec, vm, positions_only);
   if (scallop) add_scallop_provenance(scallop_report, path.provenance);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
