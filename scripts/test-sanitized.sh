@@ -10,6 +10,8 @@ export UBSAN_OPTIONS=exitcode=86:halt_on_error=1:print_stacktrace=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 # Only the CLI scripts that feed bad and hostile inputs; the others plan whole parts, minutes under the
 # sanitizers with no hostile input (the unit tests cover the same code). The documented commands
-# (docs_commands) and the STEP/IGES CLI script (its sample writer is not built here) are left out too.
+# (docs_commands) and the STEP/IGES CLI script (its sample writer is not built here) are left out too,
+# and the unit tests that plan whole motions (SegmentRefinement, ToolBody, the verifier's brute-force
+# comparisons): 35-80 s each under the sanitizers (measured in CI, 2026-12-21), clean there.
 ctest --test-dir build-asan --output-on-failure -j2 \
-  -E '^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body|baselines|orientation)|docs_commands)$'
+  -E '^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body|baselines|orientation)|docs_commands)$|^(SegmentRefinement|ToolBody)\.|^Verifier\.AgreesWithBruteForceOnThePaperSurfaces$|^MeshVerifier\.AgreesWithThePatchVerifier'
