@@ -151,20 +151,21 @@ TEST_P(EveryFamilyReplay, RtcpHoldsTheTipAndTheAxis) {
   GcodeOptions rtcp;
   rtcp.rtcp = true;
   const Machine m = test::test_machine(GetParam());
-  const GcodeProgram p = post_gcode(mixed_toolpath(), Cutter{}, m, rtcp);
+  const Toolpath planned = mixed_toolpath();
+  const GcodeProgram p = post_gcode(planned, Cutter{}, m, rtcp);
   EXPECT_NE(p.text.find("\nG43.4 H1\n"), std::string::npos);
   EXPECT_NE(p.text.find("\nG49\nM30"), std::string::npos);
   // X Y Z are the tip: the first cut row is written as its tip.
-  const test::Replay r = test::replay(m, mixed_toolpath(), p.text, true);
+  const test::Replay r = test::replay(m, planned, p.text, true);
   ASSERT_TRUE(r.problem.empty()) << r.problem;
-  const ToolPosition& first_cut = mixed_toolpath().positions[2];
+  const ToolPosition& first_cut = planned.positions[2];
   const test::GcodeMotion& rec = r.records[r.row_record[2]];
   EXPECT_NEAR(rec.axes.x, first_cut.tip.x(), 1e-6);
   EXPECT_NEAR(rec.axes.z, first_cut.tip.z(), 1e-6);
   EXPECT_LE(r.tip_mm, 1e-6);  // the controller moves the tip on the line; the records are on it
   EXPECT_LE(r.axis_rad, rtcp.axis_tolerance_deg * kRad + kSlackRad);
   // Fewer blocks than without RTCP: only the axis needs them.
-  EXPECT_LT(p.report.blocks_added, post_gcode(mixed_toolpath(), Cutter{}, m, {}).report.blocks_added);
+  EXPECT_LT(p.report.blocks_added, post_gcode(planned, Cutter{}, m, {}).report.blocks_added);
 }
 
 TEST_P(EveryFamilyReplay, InverseTimeFeedIsOneOverTheBlockMinutes) {
