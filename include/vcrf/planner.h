@@ -126,8 +126,12 @@ class Planner {
   /// clear by that much, < 0 inside the part by that much (mm). The closed form of the vertical drop
   /// in the tool's frame (src/planner/axial_clearance.h), refined on the surface. None when no part of
   /// the surface lies within reach of the tool moving along its axis. Thread-safe (scratch per call).
+  /// The refinement ends once its last moves together gained less than `settle_mm`: where tool and
+  /// surface nearly conform the touch is flat along a curve and a search down to the default crawls
+  /// along it for 10^5-10^6 rays; a caller judging against a tolerance asks for a fraction of it (the
+  /// gap then reads low by at most about ten times `settle_mm`, measured on the paper's surfaces).
   /// @throw InputError if the tip or axis is not finite or the axis not of unit length.
-  [[nodiscard]] std::optional<double> axial_gap(const ToolPosition& pose) const;
+  [[nodiscard]] std::optional<double> axial_gap(const ToolPosition& pose, double settle_mm = 1e-13) const;
 
  private:
   struct Impl;

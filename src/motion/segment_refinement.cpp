@@ -25,6 +25,10 @@ constexpr int kMaxBlendSweeps = 200;
 /// simulator sample it differently, hence the gouge fraction in the options). Eighths: on a mesh the
 /// depth along a move is only piecewise smooth (facets), and quarters missed a 1.25 um peak at s = 0.86.
 constexpr double kChordSamples[] = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875};
+/// The chord's gaps are wanted to this fraction of the chordal tolerance (1e-7 mm for the default
+/// 1e-3): the exact touch's search settles there instead of crawling along a conforming contact
+/// (20x faster on the paper's surfaces; the gaps move by < 1e-6 mm, measured).
+constexpr double kGapSettleFraction = 1e-4;
 /// A tilt this close (radians) to the planned one is the planned one.
 constexpr double kSameTilt = 1e-12;
 /// Where the motion leaves the tolerance at the minimum step, the axis still turns there: a turn by
@@ -255,6 +259,7 @@ ToolPosition motion_pose(const ToolPosition& a, const ToolPosition& b, double s)
 // remains. Returns whether anything changed (a midpoint or a limit), so that another round is needed.
 bool Refiner::check_chords_and_subdivide() {
   const double gouge_allowed = opt_.gouge_fraction * opt_.chord_tolerance_mm;
+  const double gap_settle = kGapSettleFraction * opt_.chord_tolerance_mm;
   std::vector<Node> out;
   out.reserve(nodes_.size());
   bool changed = false;
@@ -265,7 +270,7 @@ bool Refiner::check_chords_and_subdivide() {
     const Node& b = nodes_[i + 1];
     double deepest = 0, widest = 0;
     for (double s : kChordSamples) {
-      const std::optional<double> gap = planner_.axial_gap(motion_pose(a.pose, b.pose, s));
+      const std::optional<double> gap = planner_.axial_gap(motion_pose(a.pose, b.pose, s), gap_settle);
       if (!gap) continue;
       deepest = std::max(deepest, -*gap);
       widest = std::max(widest, *gap);

@@ -16,13 +16,12 @@ constexpr double kAroundSpacings = 1.5;
 /// deviation from its smooth model (hundredths of a mm), so one gathering almost always does.
 constexpr double kShiftMargin = 1.0;
 constexpr int kReachAttempts = 4;
-/// The parameter search runs until its moves gain less than this (mm of touch height), as the drop's.
-constexpr double kTouchSettle = 1e-13;
 
 }  // namespace
 
 std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutter& cutter, const ToolPosition& pos,
-                                           double stop_mm, AxialTouchScratch& scratch, AxialRefinement refinement) {
+                                           double stop_mm, AxialTouchScratch& scratch, AxialRefinement refinement,
+                                           double settle_mm) {
   const ToolFrame frame(cutter, pos);
   const SampleSet& samples = exact.surface.samples();
   // Every point of the tool is within Ro + Ri of its centre (in 3-D), so a point it touches once moved
@@ -54,7 +53,7 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
       const SurfacePoint sample{samples.points[id], samples.params[id], false, samples.face_of(id)};
       SurfacePoint from = sample;
       if (refinement == AxialRefinement::InParametersThenOnElements) {
-        const SurfaceSearchResult r = search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, kTouchSettle);
+        const SurfaceSearchResult r = search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, settle_mm);
         if (frame.touch(cutter, r.at.p) > frame.touch(cutter, sample.p)) from = r.at;
       }
       const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm);

@@ -65,6 +65,10 @@ struct AxialTouchScratch {
   std::vector<double> cost, by_sample;
 };
 
+/// The parameter search of InParametersThenOnElements ends once its last moves together gained less
+/// than this (mm of touch height), as the drop's.
+inline constexpr double kAxialTouchSettle = 1e-13;
+
 /// How each discrete local maximum of the touch height is refined.
 enum class AxialRefinement {
   /// On the surface's own elements near the sample (lowest_near): exact on a mesh, where every facet
@@ -81,7 +85,8 @@ enum class AxialRefinement {
 [[nodiscard]] std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutter& cutter,
                                                          const ToolPosition& pos, double stop_mm,
                                                          AxialTouchScratch& scratch,
-                                                         AxialRefinement refinement = AxialRefinement::OnElements);
+                                                         AxialRefinement refinement = AxialRefinement::OnElements,
+                                                         double settle_mm = kAxialTouchSettle);
 
 /// The point of `exact` near `near` that comes closest to the pose along its axis (a contact's
 /// counterpart on the exact surface). Adds the rays it fires to `evaluations`.

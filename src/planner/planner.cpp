@@ -562,7 +562,7 @@ ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
   return out;
 }
 
-std::optional<double> Planner::axial_gap(const ToolPosition& pose) const {
+std::optional<double> Planner::axial_gap(const ToolPosition& pose, double settle_mm) const {
   const bool finite = pose.tip.allFinite() && pose.axis.allFinite();
   constexpr double kUnitAxis = 1e-9;  // |axis| may differ from 1 by round-off only
   if (!finite || std::abs(pose.axis.norm() - 1) > kUnitAxis) {
@@ -575,7 +575,7 @@ std::optional<double> Planner::axial_gap(const ToolPosition& pose) const {
   AxialTouchScratch scratch;
   scratch.by_sample.assign(exact.surface.samples().size(), kInf);
   const std::optional<AxialTouch> touch = touch_along_axis(exact, impl_->cutter, pose, impl_->step_stop_mm, scratch,
-                                                           AxialRefinement::InParametersThenOnElements);
+                                                           AxialRefinement::InParametersThenOnElements, settle_mm);
   if (!touch) return std::nullopt;
   return -touch->shift;
 }

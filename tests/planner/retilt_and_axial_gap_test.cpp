@@ -93,6 +93,29 @@ TEST(AxialGap, PlannedPositionsTouch) {
   }
 }
 
+TEST(AxialGap, ASettleOfATenthOfAMicronReadsTheChordsGapsWithinAMicron) {
+  // The motion between two planned neighbours (the chord check's poses): where tool and surface nearly
+  // conform, the touch is flat along a curve; the search settled at 1e-7 mm ends there and reads the gap
+  // high (a lower touch) by at most ten times that, never low.
+  for (const char* name : {"convex", "concave", "saddle"}) {
+    const BezierPatch patch = paper_surface(name);
+    const PatchSurface surface(patch, 1.0);
+    const Planner planner(surface, kTorus);
+    for (const Vec2& xy : {Vec2(70, 70), Vec2(40, 110)}) {
+      const ToolPosition a = planner.plan_position(xy).position, b = planner.plan_position(xy + Vec2(2, 0)).position;
+      for (double s : {0.25, 0.5, 0.75}) {
+        ToolPosition m = a;
+        m.tip = (1 - s) * a.tip + s * b.tip;
+        m.axis = ((1 - s) * a.axis + s * b.axis).normalized();
+        const std::optional<double> exact = planner.axial_gap(m), settled = planner.axial_gap(m, 1e-7);
+        ASSERT_TRUE(exact && settled);
+        EXPECT_GE(*settled, *exact - 1e-12) << name << " at " << xy.transpose() << " s " << s;
+        EXPECT_LE(*settled, *exact + 1e-6) << name << " at " << xy.transpose() << " s " << s;
+      }
+    }
+  }
+}
+
 class Retilt : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Retilt, AnyTiltBetweenZeroAndThePlannedOneIsGougeFreeAndTouchesAtP) {
