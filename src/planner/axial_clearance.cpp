@@ -51,12 +51,14 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
     const double around = kAroundSpacings * samples.spacing_mm;
     for (int id : starts) {
       const SurfacePoint sample{samples.points[id], samples.params[id], false, samples.face_of(id)};
-      SurfacePoint from = sample;
-      if (refinement == AxialRefinement::InParametersThenOnElements) {
+      SurfacePoint at = exact.surface.lowest_near(sample, cost, around, stop_mm);
+      // A surface whose elements are not exact (smooth: lowest_near gave the sample back) gets the
+      // search in its parameters; on a mesh the elements around were already examined exactly, and a
+      // parameter search over its creases would crawl.
+      if (refinement == AxialRefinement::InParametersThenOnElements && at.p == sample.p) {
         const SurfaceSearchResult r = search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, settle_mm);
-        if (frame.touch(cutter, r.at.p) > frame.touch(cutter, sample.p)) from = r.at;
+        if (frame.touch(cutter, r.at.p) > frame.touch(cutter, sample.p)) at = exact.surface.lowest_near(r.at, cost, around, stop_mm);
       }
-      const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm);
       const double h_at = frame.touch(cutter, at.p), h_sample = frame.touch(cutter, sample.p);
       if (std::max(h_at, h_sample) > out.shift) {
         out.shift = std::max(h_at, h_sample);

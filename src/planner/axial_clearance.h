@@ -74,8 +74,8 @@ enum class AxialRefinement {
   /// On the surface's own elements near the sample (lowest_near): exact on a mesh, where every facet
   /// within reach is examined; on a smooth surface it leaves the sample as it is.
   OnElements,
-  /// A local search in the surface's parameters first (Newton, as the drop's), then on the elements:
-  /// converged on smooth surfaces too.
+  /// As OnElements, then, where the elements left the sample as it was (a smooth surface), a local
+  /// search in the surface's parameters (Newton, as the drop's): converged on smooth surfaces too.
   InParametersThenOnElements,
 };
 
