@@ -8,10 +8,10 @@ export ASAN_OPTIONS=exitcode=86:detect_leaks=1:strict_string_checks=1:detect_sta
 export UBSAN_OPTIONS=exitcode=86:halt_on_error=1:print_stacktrace=1
 # Leaks inside assimp (not ours to free) are suppressed: tests/fuzz/lsan.supp says which.
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
-# Only the CLI scripts that feed bad and hostile inputs; the others plan whole parts, minutes under the
-# sanitizers with no hostile input (the unit tests cover the same code). The documented commands
-# (docs_commands) and the STEP/IGES CLI script (its sample writer is not built here) are left out too,
-# and the unit tests that plan whole motions (SegmentRefinement, ToolBody, the verifier's brute-force
-# comparisons): 35-80 s each under the sanitizers (measured in CI, 2026-12-21), clean there.
-ctest --test-dir build-asan --output-on-failure -j2 \
-  -E '^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body|baselines|orientation)|docs_commands)$|^(SegmentRefinement|ToolBody)\.|^Verifier\.AgreesWithBruteForceOnThePaperSurfaces$|^MeshVerifier\.AgreesWithThePatchVerifier'
+# Left out: the CLI scripts that plan whole parts with no hostile input (minutes under the sanitizers;
+# the unit tests cover the same code), the documented commands (docs_commands), the STEP/IGES CLI
+# script (its sample writer is not built here), and the unit tests of tests/sanitized-skip.txt (over
+# half a second each in Release: whole plans, motions and simulations, 5-15x that here).
+cli='^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body|baselines|orientation)|docs_commands)$'
+slow=$(grep -v '^#' tests/sanitized-skip.txt | paste -sd '|')
+ctest --test-dir build-asan --output-on-failure -j2 -E "$cli${slow:+|$slow}"

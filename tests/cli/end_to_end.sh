@@ -38,7 +38,9 @@ done
 # JSON output, and verify reading it.
 "$VCRF" plan --surface saddle --out "$work/saddle.json" --quiet
 grep -q '"format": "vcrf-toolpath"' "$work/saddle.json" || fail "JSON toolpath"
-"$VCRF" verify --toolpath "$work/saddle.json" --surface saddle --quiet | grep -x PASS > /dev/null || fail "verify of JSON"
+# (the motion of this same plan was verified from its CSV above: here the positions read back)
+"$VCRF" verify --toolpath "$work/saddle.json" --surface saddle --positions-only --quiet | grep -x PASS > /dev/null \
+  || fail "verify of JSON"
 
 # A surface from a file (a bilinear 3 x 2 net, degree 2 by 1), planned over its own XY bounds.
 cat > "$work/part.json" <<'JSON'
@@ -47,9 +49,10 @@ JSON
 "$VCRF" plan --surface "$work/part.json" --out "$work/part.csv" --side-step 10 --forward-step 4 > "$work/plan.txt"
 "$VCRF" verify --toolpath "$work/part.csv" --surface "$work/part.json" --quiet | grep -x PASS > /dev/null || fail "file surface"
 
-# A gouging toolpath is caught: lower every cut tip by 0.05 mm.
+# A gouging toolpath is caught: lower every cut tip by 0.05 mm (at its positions: the motion check is
+# tests/cli/verify_motion.sh's).
 awk -F, 'BEGIN{OFS=","} NR>1 && $3=="cut" {$8=$8-0.05} {print}' "$work/saddle-torus.csv" > "$work/gouge.csv"
-if "$VCRF" verify --toolpath "$work/gouge.csv" --surface saddle --quiet > /dev/null; then
+if "$VCRF" verify --toolpath "$work/gouge.csv" --surface saddle --positions-only --quiet > /dev/null; then
   fail "verify accepted a toolpath sunk by 0.05 mm"
 fi
 echo "end to end: all checks passed"

@@ -81,8 +81,10 @@ z = [[80, 90, 90, 80], [90, 105, 105, 90], [90, 105, 105, 90], [80, 90, 90, 80]]
 net = [[[50.0 * i, 50.0 * j, z[i][j] + 1000] for j in range(4)] for i in range(4)]
 json.dump({"type": "bezier", "control_points": net}, open(sys.argv[1], "w"))
 PY
-expect_success "plan on the part lifted 1000 mm" 300 plan --surface "$work/lifted.json" --x-start 60 --x-end 80 \
-  --y-start 60 --y-end 80 --side-step 10 --forward-step 5 --out "$work/lifted.csv" -q
+# (Two short passes: the hang was in each position's entry height, whatever the toolpath's size; the
+# sanitized run takes 20-40x the Release time on the simulation.)
+expect_success "plan on the part lifted 1000 mm" 300 plan --surface "$work/lifted.json" --x-start 60 --x-end 70 \
+  --y-start 60 --y-end 70 --side-step 10 --forward-step 5 --out "$work/lifted.csv" -q
 expect_success "verify --simulate 1000 mm up" 300 verify --surface "$work/lifted.json" --toolpath "$work/lifted.csv" --simulate
 expect_success "export 1000 mm up" 300 export --surface "$work/lifted.json" --toolpath "$work/lifted.csv" --out-dir "$work/view" -q
 
@@ -98,7 +100,7 @@ expect_success "mesh plan with --drop-tolerance 1e-13 ends" 120 plan --surface "
   --tilt-tolerance 1e-13 --threads 1 --out "$work/mesh_tol.csv" -q
 # - the side step bracketed by safeguarded false position `while (fail - ok > tolerance)`: with
 #   --scallop-step-tolerance 1e-300 no end after 300 s; now it ends when doubles cannot split the bracket.
-expect_success "--scallop-step-tolerance 1e-300 ends" 300 plan --x-start 60 --x-end 80 --y-start 60 --y-end 64 --scallop 0.05 \
+expect_success "--scallop-step-tolerance 1e-300 ends" 300 plan --x-start 60 --x-end 68 --y-start 60 --y-end 64 --scallop 0.05 \
   --scallop-step-tolerance 1e-300 --threads 1 --out "$work/scallop_tol.csv" -q
 
 if [ $failures -ne 0 ]; then echo "$failures hostile-input case(s) failed"; exit 1; fi

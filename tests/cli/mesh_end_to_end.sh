@@ -15,9 +15,10 @@ plan_and_verify() {  # plan_and_verify NAME SURFACE [options...]
   shift 2
   "$VCRF" plan --surface "$surface" --out "$work/$name.csv" "$@" > "$work/plan.txt" 2> "$work/plan.err" \
     || { cat "$work/plan.err"; fail "$name: plan"; }
-  local mesh_opts=()
-  for a in "$@"; do mesh_opts+=("$a"); done
+  local verify_opts=()
+  for a in "$@"; do if [ "$a" = --positions-only ]; then verify_opts+=("$a"); fi; done
   "$VCRF" verify --toolpath "$work/$name.csv" --surface "$surface" $(printf '%s\n' "$@" | grep -A1 -e '--scale' | tr '\n' ' ') \
+    "${verify_opts[@]}" \
     > "$work/verify.txt" || { cat "$work/verify.txt"; fail "$name: verify"; }
   echo "$name: $(grep -E 'two contacts' "$work/plan.txt" | tr -s ' '); $(head -1 "$work/verify.txt")"
 }
@@ -26,8 +27,9 @@ for fmt in stl stl-ascii obj; do
   "$VCRF" tessellate --surface saddle --cells 60 --format "$fmt" --out "$work/saddle-$fmt.mesh.$([ "$fmt" = obj ] && echo obj || echo stl)" > /dev/null
 done
 plan_and_verify saddle-stl "$work/saddle-stl.mesh.stl" "${small[@]}"
-plan_and_verify saddle-stl-ascii "$work/saddle-stl-ascii.mesh.stl" "${small[@]}"
-plan_and_verify saddle-obj "$work/saddle-obj.mesh.obj" "${small[@]}"
+# The same mesh in the text formats: its positions (the motion is the binary STL's above).
+plan_and_verify saddle-stl-ascii "$work/saddle-stl-ascii.mesh.stl" "${small[@]}" --positions-only
+plan_and_verify saddle-obj "$work/saddle-obj.mesh.obj" "${small[@]}" --positions-only
 plan_and_verify third-party-sphere "$ROOT/meshes/third-party/sphereWithHole.stl" --scale 20 --side-step 6 --forward-step 3
 plan_and_verify third-party-ply "$MODELS/PLY/Wuson.ply" --scale 40 --side-step 9 --forward-step 4
 
