@@ -149,3 +149,17 @@ target_link_libraries(vcrf_write_cad_samples PRIVATE vcrf::core ${VCRF_OCCT_TOOL
 add_test(NAME cli_parts
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> WRITE_CAD=$<TARGET_FILE:vcrf_write_cad_samples>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/parts.sh)
+
+# The long command-line scripts start first (ctest runs the costliest first; a fresh build has no
+# timings of its own, and declaration order would leave them for the end, alone on one core). The
+# costs are their seconds in a Release run on 2 cores (2026-12-21); the sanitized run's longest are
+# cli_hostile and cli_faults, which these also put first there.
+set_tests_properties(docs_commands PROPERTIES COST 160)
+set_tests_properties(cli_mesh_end_to_end PROPERTIES COST 140)
+set_tests_properties(cli_end_to_end PROPERTIES COST 136)
+set_tests_properties(cli_parts PROPERTIES COST 73)
+set_tests_properties(cli_plot PROPERTIES COST 58)
+set_tests_properties(cli_sweep cli_motion PROPERTIES COST 30)
+set_tests_properties(cli_faults PROPERTIES COST 26)
+set_tests_properties(cli_bench PROPERTIES COST 24)
+set_tests_properties(cli_hostile cli_scallop cli_baselines cli_body cli_messages cli_bad_mesh PROPERTIES COST 10)
