@@ -162,7 +162,13 @@ class PlyChecker {
         }
         if (!ok) fail("PLY property line '" + line + "' is not understood");
         e.properties.push_back(p);
-      }  // other lines (comment text without "comment", as some exporters write) are left to assimp
+      } else if (!elements_.empty()) {
+        // Inside an element a line this check does not understand may be one assimp reads otherwise
+        // (a mangled property: the element's layout then differs, and assimp's triangulation aborts
+        // on what it reads; fuzzing found it, tests/fuzz/regressions/mesh_ply).
+        fail("PLY header line '" + line + "' in element '" + elements_.back().name + "' is not understood");
+      }  // before the elements, other lines (comment text without "comment", as some exporters write:
+         // Blender's "Created by ...") are left to assimp
     }
     fail("PLY header without 'end_header'");
   }

@@ -62,9 +62,26 @@ TEST(FuzzFinding, PlyFaceWithoutVerticesIsRefusedBeforeAssimpsTriangulationAbort
 TEST(FuzzFinding, PlyElementReadAcrossLinesIsRefused) {
   // Token by token this is 2 vertices of (x, y) and a face of no vertices; assimp reads it a line at a
   // time (the first vertex "0 0", the second "0 40", the face "40 0 0 9 ...") and aborted.
+  // Its header also holds the mangled line "pelement face  z" inside the vertex element, refused first
+  // since the finding below; without that line the element read across lines is still refused.
   const std::string msg = mesh_refusal(
       kRegressions / "mesh_ply/face-without-vertices-assimp-triangulate-abort.ply");
-  EXPECT_NE(msg.find("vertex 0: its line holds more values than its properties declare"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("PLY header line 'pelement face  z' in element 'vertex' is not understood"), std::string::npos)
+      << msg;
+  const auto file = temp_file("across.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                                            "property float y\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                            "end_header\n0 0 0\n40 0 0\n0 40 0\n3 0 1 2\n");
+  const std::string body = mesh_refusal(file);
+  EXPECT_NE(body.find("vertex 0: its line holds more values than its properties declare"), std::string::npos) << body;
+}
+
+TEST(FuzzFinding, PlyMangledPropertyLineInsideAnElementIsRefused) {
+  // CI's fuzzing (2026-12-21): a binary PLY whose vertex element holds the line "properKKK... y"
+  // between its properties; this check read x, y, z and a valid face, assimp read another layout and
+  // aborted in its triangulation (ai_assert numOut != mNumFaces).
+  const std::string msg = mesh_refusal(
+      kRegressions / "mesh_ply/mangled-property-line-assimp-triangulate-abort.ply");
+  EXPECT_NE(msg.find("in element 'vertex' is not understood"), std::string::npos) << msg;
 }
 
 TEST(FuzzFinding, OffWithANulByteIsRefusedAsNotText) {
