@@ -137,7 +137,18 @@ class PlyChecker {
         header_bytes_ = static_cast<std::uintmax_t>(in_.tellg());
         return;
       }
+      // The grammar is held exactly (token counts, one element per name): where this check and
+      // assimp could read a header differently, assimp's triangulation aborts or its post-processing
+      // corrupts memory on what it read (fuzzing found both, tests/fuzz/regressions/mesh_ply).
+      if (t[0] == "format" && t.size() != 3) fail("PLY format line '" + line + "' is not 'format TYPE 1.0'");
+      if (t[0] == "element" && t.size() != 3) fail("PLY element line '" + line + "' is not 'element NAME COUNT'");
+      if (t[0] == "element")
+        for (const PlyElement& e : elements_)
+          if (e.name == t[1]) fail("PLY header declares element '" + t[1] + "' twice");
+      if (t[0] == "property" && t.size() != 3 && !(t.size() == 5 && t[1] == "list"))
+        fail("PLY property line '" + line + "' is not 'property TYPE NAME' or 'property list COUNT TYPE NAME'");
       if (t[0] == "format" && t.size() >= 2) {
+        if (have_format) fail("PLY header has two format lines");
         have_format = true;
         if (t[1] == "ascii") format_ = PlyFormat::Ascii;
         else if (t[1] == "binary_little_endian") format_ = PlyFormat::BinaryLittle;
