@@ -3,7 +3,7 @@
 build's last ctest run (its Testing/Temporary/CTestCostData.txt): the list in tests/sanitized-skip.txt,
 which scripts/test-sanitized.sh leaves out under the sanitizers.
 
-    python3 scripts/slow-unit-tests.py build 0.5 > tests/sanitized-skip.txt
+    python3 scripts/slow-unit-tests.py build 0.3 > tests/sanitized-skip.txt
 
 The command-line tests (cli_*, docs_commands) are not listed: test-sanitized.sh names its own."""
 import re

@@ -129,7 +129,8 @@ class Planner {
   /// The refinement ends once its last moves together gained less than `settle_mm`: where tool and
   /// surface nearly conform the touch is flat along a curve and a search down to the default crawls
   /// along it for 10^5-10^6 rays; a caller judging against a tolerance asks for a fraction of it (the
-  /// gap then reads low by at most about ten times `settle_mm`, measured on the paper's surfaces).
+  /// touch found is then lower, so the gap reads high, by at most about ten times `settle_mm`, measured
+  /// on the paper's surfaces). The default is the drop's settle (kAxialTouchSettle, axial_clearance.h).
   /// @throw InputError if the tip or axis is not finite or the axis not of unit length.
   [[nodiscard]] std::optional<double> axial_gap(const ToolPosition& pose, double settle_mm = 1e-13) const;
 
