@@ -63,6 +63,7 @@ add_library(vcrf_core
   io/surface_io.cpp
   io/toolpath_io.cpp
   io/mesh_import.cpp
+  io/reader_process.cpp
   io/mesh_file_checks.cpp
   io/mesh_export.cpp
   post/fixed_number.cpp

@@ -31,6 +31,7 @@ add_executable(vcrf_tests
   io/toolpath_io_test.cpp
   io/surface_io_test.cpp
   io/face_json_test.cpp
+  io/reader_process_test.cpp
   verifier_test.cpp
   mesh_verifier_test.cpp
   verify/motion_test.cpp

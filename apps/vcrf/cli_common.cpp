@@ -171,7 +171,7 @@ std::string read_text_file(const std::string& file, const std::string& what) {
 
 bool parse_or_help(const std::vector<std::string>& args, const po::options_description& desc,
                    const std::string& usage, po::variables_map& vm) {
-  const po::parsed_options parsed = po::command_line_parser(args).options(desc).run();
+  const po::parsed_options parsed = po::command_line_parser(args).options(desc).style(kOptionStyle).run();
   // Without a positional description boost keeps a stray word as a nameless option and store() drops it
   // silently: "vcrf plan --out a.csv b.csv" would plan to a.csv and say nothing of b.csv.
   for (const std::string& word : po::collect_unrecognized(parsed.options, po::include_positional))

@@ -92,6 +92,10 @@ void add_cutter_options(po::options_description& desc, CutterArgs& args);
 /// @throw InputError naming the file when it cannot be read.
 [[nodiscard]] std::string read_text_file(const std::string& file, const std::string& what);
 
+/// The command-line style of every command: boost's default without abbreviations, which would take
+/// "--part x.step" for "--part-name x.step" and plan on the default surface without a word.
+inline constexpr int kOptionStyle = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+
 /// Parses `args` (without the command name) against `desc`; returns false and prints help if --help.
 /// @throw po::error on unknown or malformed options.
 bool parse_or_help(const std::vector<std::string>& args, const po::options_description& desc,

@@ -40,7 +40,7 @@ int run_sweep_merge(const std::vector<std::string>& args) {
   po::positional_options_description positional;
   positional.add("input", -1);
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).positional(positional).run(), vm);
+  po::store(po::command_line_parser(args).options(desc).positional(positional).style(kOptionStyle).run(), vm);
   if (vm.count("help")) {
     std::cout << kUsage << "\n\n" << desc << "\n";
     return kExitOk;

@@ -12,8 +12,10 @@
 #include <unordered_map>
 #include <utility>
 
+#include "io/byte_stream.h"
 #include "io/file_reading.h"
 #include "io/mesh_file_checks.h"
+#include "io/reader_process.h"
 #include "vcrf/error.h"
 #include "vcrf/input_limits.h"
 
@@ -79,6 +81,81 @@ void count_edges(ImportedMesh& out) {
   }
 }
 
+/// What assimp read: every mesh's vertices (scaled and checked) and triangles, indices into all of them.
+struct AssimpTriangles {
+  int meshes_in_file = 0;
+  int non_triangles = 0;  ///< points and lines, not kept
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+AssimpTriangles read_with_assimp(const std::string& name, const MeshImportOptions& options) {
+  Assimp::Importer importer;
+  // Points and lines are sorted out of the triangles so that they can be refused by name. Identical
+  // vertices are joined below by exact position (assimp's own joining compares normals too, and costs
+  // several times the mesh in memory).
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);
+  const aiScene* scene = importer.ReadFile(
+      name, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (scene == nullptr) throw InputError(name + ": not a mesh assimp can read: " + importer.GetErrorString());
+  AssimpTriangles out;
+  out.meshes_in_file = static_cast<int>(scene->mNumMeshes);
+  if (options.mesh_index >= out.meshes_in_file)
+    throw InputError(name + ": mesh index " + std::to_string(options.mesh_index) + " asked, the file has " +
+                     std::to_string(out.meshes_in_file) + " mesh(es)");
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    if (options.mesh_index >= 0 && static_cast<int>(m) != options.mesh_index) continue;
+    const aiMesh* mesh = scene->mMeshes[m];
+    const int base = static_cast<int>(out.vertices.size());
+    if (mesh->mNumVertices > static_cast<unsigned>(std::numeric_limits<int>::max() - base))
+      throw InputError(name + ": more vertices than vcrf can index (" + std::to_string(mesh->mNumVertices) + ")");
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      const Vec3 q = options.scale * Vec3(p.x, p.y, p.z);
+      if (!q.allFinite())
+        throw InputError(name + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) + " is not finite (NaN or infinity)");
+      if (q.cwiseAbs().maxCoeff() > kMaxCoordinateMm)
+        throw InputError(name + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
+                         " is too far out (after --scale): coordinates must lie within +-1e9 mm");
+      out.vertices.push_back(q);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) {
+        ++out.non_triangles;
+        continue;
+      }
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw InputError(name + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " names vertex " +
+                           std::to_string(face.mIndices[k]) + ", the mesh has " + std::to_string(mesh->mNumVertices) +
+                           " vertices");
+      out.triangles.push_back({base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                               base + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  return out;
+}
+
+std::string to_bytes(const AssimpTriangles& read) {
+  ByteWriter out;
+  out.put(read.meshes_in_file);
+  out.put(read.non_triangles);
+  out.put(read.vertices);
+  out.put(read.triangles);
+  return out.take();
+}
+
+AssimpTriangles assimp_triangles_of(const std::string& bytes) {
+  ByteReader in(bytes);
+  AssimpTriangles read;
+  read.meshes_in_file = in.get<int>();
+  read.non_triangles = in.get<int>();
+  read.vertices = in.get<std::vector<Vec3>>();
+  read.triangles = in.get<std::vector<std::array<int, 3>>>();
+  return read;
+}
+
 }  // namespace
 
 bool is_mesh_file(const std::filesystem::path& file) {
@@ -99,52 +176,14 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
     if (probe.peek() == std::ifstream::traits_type::eof()) throw InputError(name + ": the file is empty");
   }
   check_mesh_file_structure(file);  // before assimp, which trusts a file's counts and indices
-  Assimp::Importer importer;
-  // Points and lines are sorted out of the triangles so that they can be refused by name. Identical
-  // vertices are joined below by exact position (assimp's own joining compares normals too, and costs
-  // several times the mesh in memory).
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);
-  const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
-  if (scene == nullptr) throw InputError(name + ": not a mesh assimp can read: " + importer.GetErrorString());
+  // assimp runs in a child process: a file it crashes on is refused, and vcrf goes on.
+  AssimpTriangles read = assimp_triangles_of(
+      read_in_child_process("assimp reading " + name, [&] { return to_bytes(read_with_assimp(name, options)); }));
   ImportedMesh out;
-  out.meshes_in_file = static_cast<int>(scene->mNumMeshes);
-  if (options.mesh_index >= out.meshes_in_file)
-    throw InputError(name + ": mesh index " + std::to_string(options.mesh_index) + " asked, the file has " +
-                     std::to_string(out.meshes_in_file) + " mesh(es)");
-  int non_triangles = 0;
-  std::vector<std::array<int, 3>> raw;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    if (options.mesh_index >= 0 && static_cast<int>(m) != options.mesh_index) continue;
-    const aiMesh* mesh = scene->mMeshes[m];
-    const int base = static_cast<int>(out.mesh.vertices.size());
-    if (mesh->mNumVertices > static_cast<unsigned>(std::numeric_limits<int>::max() - base))
-      throw InputError(name + ": more vertices than vcrf can index (" + std::to_string(mesh->mNumVertices) + ")");
-    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
-      const aiVector3D& p = mesh->mVertices[v];
-      const Vec3 q = options.scale * Vec3(p.x, p.y, p.z);
-      if (!q.allFinite())
-        throw InputError(name + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) + " is not finite (NaN or infinity)");
-      if (q.cwiseAbs().maxCoeff() > kMaxCoordinateMm)
-        throw InputError(name + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
-                         " is too far out (after --scale): coordinates must lie within +-1e9 mm");
-      out.mesh.vertices.push_back(q);
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) {
-        ++non_triangles;
-        continue;
-      }
-      for (unsigned k = 0; k < 3; ++k)
-        if (face.mIndices[k] >= mesh->mNumVertices)
-          throw InputError(name + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " names vertex " +
-                           std::to_string(face.mIndices[k]) + ", the mesh has " + std::to_string(mesh->mNumVertices) +
-                           " vertices");
-      raw.push_back({base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
-                     base + static_cast<int>(face.mIndices[2])});
-    }
-  }
+  out.meshes_in_file = read.meshes_in_file;
+  out.mesh.vertices = std::move(read.vertices);
+  const int non_triangles = read.non_triangles;
+  const std::vector<std::array<int, 3>>& raw = read.triangles;
   const std::vector<int> remap = join_coincident_vertices(out.mesh.vertices);
   for (const auto& r : raw) {
     const std::array<int, 3> t{remap[r[0]], remap[r[1]], remap[r[2]]};

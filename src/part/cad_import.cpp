@@ -43,6 +43,8 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Wire.hxx>
 
+#include "io/byte_stream.h"
+#include "io/reader_process.h"
 #include "vcrf/error.h"
 #include "vcrf/nurbs_patch.h"
 
@@ -612,6 +614,57 @@ Part import_shape(const ReadShape& read, const std::string& name, const CadImpor
   return part;
 }
 
+Part import_here(const std::string& name, CadFormat format, const CadImportOptions& options) {
+  try {
+    const CollectedOcctMessages messages;
+    const ReadShape read = format == CadFormat::step ? read_step(name, messages) : read_iges(name, messages);
+    return import_shape(read, name, options);
+  } catch (const Standard_Failure& failure) {
+    const char* what = failure.GetMessageString();
+    throw InputError(name + ": OpenCASCADE failed while reading it: " + (what && *what ? what : failure.DynamicType()->Name()));
+  }
+}
+
+/// An imported part as bytes, from the reader's child process: each face's NURBS, trim and label, the notes.
+std::string to_bytes(const Part& part) {
+  ByteWriter out;
+  out.put(part.faces().size());
+  for (const PartFace& face : part.faces()) {
+    const NurbsData& d = dynamic_cast<const NurbsPatch&>(*face.surface).data();
+    out.put(d.degree_u);
+    out.put(d.degree_v);
+    out.put(d.knots_u);
+    out.put(d.knots_v);
+    out.put(d.control_points);
+    out.put(d.weights);
+    out.put(face.trim);
+    out.put(face.label);
+  }
+  out.put(part.notes());
+  return out.take();
+}
+
+/// The part that to_bytes wrote, its faces named as import_face names them.
+Part part_of(const std::string& bytes, const std::string& name) {
+  ByteReader in(bytes);
+  std::vector<PartFace> faces(in.get<std::size_t>());
+  for (PartFace& face : faces) {
+    NurbsData d;
+    d.degree_u = in.get<int>();
+    d.degree_v = in.get<int>();
+    d.knots_u = in.get<std::vector<double>>();
+    d.knots_v = in.get<std::vector<double>>();
+    d.control_points = in.get<std::vector<std::vector<Vec3>>>();
+    d.weights = in.get<std::vector<std::vector<double>>>();
+    face.trim = in.get<std::vector<ParamLoop>>();
+    face.label = in.get<std::string>();
+    face.surface = std::make_shared<NurbsPatch>(std::move(d), name + ": " + face.label);
+  }
+  Part part = Part::of_faces(name, std::move(faces));
+  for (std::string& note : in.get<std::vector<std::string>>()) part.add_note(std::move(note));
+  return part;
+}
+
 }  // namespace
 
 bool is_cad_file(const std::filesystem::path& file) { return format_of(file).has_value(); }
@@ -623,14 +676,10 @@ Part import_cad(const std::filesystem::path& file, const CadImportOptions& optio
   if (!(options.trim_tolerance_mm > 0) || !std::isfinite(options.trim_tolerance_mm))
     throw InputError(name + ": the trim tolerance must be a positive number of mm");
   check_readable(file, name);
-  try {
-    const CollectedOcctMessages messages;
-    const ReadShape read = *format == CadFormat::step ? read_step(name, messages) : read_iges(name, messages);
-    return import_shape(read, name, options);
-  } catch (const Standard_Failure& failure) {
-    const char* what = failure.GetMessageString();
-    throw InputError(name + ": OpenCASCADE failed while reading it: " + (what && *what ? what : failure.DynamicType()->Name()));
-  }
+  // OpenCASCADE runs in a child process: a file it crashes on is refused, and vcrf goes on.
+  return part_of(read_in_child_process("OpenCASCADE reading " + name,
+                                       [&] { return to_bytes(import_here(name, *format, options)); }),
+                 name);
 }
 
 }  // namespace vcrf

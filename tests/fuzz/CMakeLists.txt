@@ -20,6 +20,7 @@ add_library(vcrf_fuzz_readers STATIC
   ${src}/surface/nurbs_patch.cpp
   ${src}/surface/nurbs_speed_bound.cpp
   ${src}/io/mesh_import.cpp
+  ${src}/io/reader_process.cpp
   ${src}/io/mesh_file_checks.cpp
   ${src}/io/toolpath_io.cpp
   ${src}/tool/cutter.cpp

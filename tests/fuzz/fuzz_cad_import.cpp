@@ -1,4 +1,5 @@
-// libFuzzer target: a STEP or IGES file through import_cad (OpenCASCADE's reader, then ours).
+// libFuzzer target: a STEP or IGES file through import_cad (our checks, then OpenCASCADE's reader and
+// our conversion in a child process).
 // VCRF_FUZZ_CAD_EXTENSION (".step" or ".igs") names the temporary file. OCCT itself is not
 // instrumented; an accepted part must have faces that evaluate to finite points.
 #include <cstddef>
@@ -17,6 +18,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const vcrf::Vec2 mid = 0.5 * (face.surface->param_lo() + face.surface->param_hi());
       vcrf::fuzz::require(vcrf::fuzz::finite(face.surface->point(mid)), "finite point");
     }
+  } catch (const vcrf::ReaderCrashed& crash) {
+    // OpenCASCADE crashed in its child process (a signal): refused, as a user would see it. A child that
+    // exited without an answer was stopped by a sanitizer report in our own code there.
+    vcrf::fuzz::require(crash.signal() != 0, "the reader's child ended by a sanitizer report, not a signal");
   } catch (const vcrf::InputError&) {
   }
   return 0;

@@ -1,5 +1,5 @@
-// libFuzzer target: a mesh file through import_mesh (our PLY/OFF structure checks, assimp, our checks
-// of its output). Built once per format, VCRF_FUZZ_MESH_EXTENSION (".ply", ".off", ".stl", ".obj") naming
+// libFuzzer target: a mesh file through import_mesh (our PLY/OFF structure checks, assimp in a child
+// process, our checks of its output). Built once per format, VCRF_FUZZ_MESH_EXTENSION (".ply", ".off", ".stl", ".obj") naming
 // the temporary file so that assimp picks that format's reader. An accepted mesh must index only its
 // own vertices, all finite, and hold no degenerate triangle.
 #include <cstddef>
@@ -20,6 +20,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (const auto& t : imported.mesh.triangles)
       for (int k : t)
         vcrf::fuzz::require(k >= 0 && static_cast<size_t>(k) < vertices.size(), "triangle indices in range");
+  } catch (const vcrf::ReaderCrashed& crash) {
+    // assimp crashed in its child process (a signal): refused, as a user would see it. A child that
+    // exited without an answer was stopped by a sanitizer report in our own code there.
+    vcrf::fuzz::require(crash.signal() != 0, "the reader's child ended by a sanitizer report, not a signal");
   } catch (const vcrf::InputError&) {
   }
   return 0;

@@ -4,6 +4,7 @@
 // build, never a report).
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -119,6 +120,47 @@ TEST(FuzzFinding, IgesWithShiftedLinesIsRefusedBeforeOcctsParserReadsIt) {
   }
 }
 
+/// The refusal of importing `file` (a mesh or a CAD file), which must be a crash of the library we
+/// read it with, caught in its child process; "imported" or another refusal fails the test.
+ReaderCrashed library_crash(const std::filesystem::path& file) {
+  try {
+    if (is_cad_file(file)) (void)import_cad(file);
+    else (void)import_mesh(file);
+    ADD_FAILURE() << "imported";
+  } catch (const ReaderCrashed& e) {
+    return e;
+  } catch (const InputError& e) {
+    ADD_FAILURE() << "refused, not a crash (a check of ours caught it: rename the test): " << e.what();
+  }
+  return ReaderCrashed("", 0);
+}
+
+// The three findings below crash the library itself (not instrumented), past any check of ours; the
+// library runs in a child process (src/io/reader_process.h), so the file is refused by name and vcrf
+// goes on. Should a new library version read or refuse them itself, these tests say so.
+TEST(FuzzFinding, OffThatCrashesAssimpsReadFileIsRefusedAsTheReadersCrash) {
+  // 4 values on a vertex line, faces with too few indices, '#' and CR bytes mid-line: SEGV in ReadFile.
+  const auto file = kRegressions / "mesh_off/extra-values-comments-assimp-readfile-segv.off";
+  const ReaderCrashed e = library_crash(file);
+  EXPECT_EQ(e.signal(), SIGSEGV);
+  EXPECT_EQ(std::string(e.what()).rfind("assimp reading " + file.string() + " crashed (SIGSEGV", 0), 0u) << e.what();
+}
+
+TEST(FuzzFinding, IgesBsplineSurfaceWithMismatchedParametersIsRefusedAsTheReadersCrash) {
+  // A type-128 entity whose parameters do not add up: OCCT leaves its knot arrays null and
+  // dereferences them (IGESGeom_BSplineSurface::Init from ReadOwnParams).
+  const auto file = kRegressions / "cad_iges/bspline-surface-params-occt-readownparams-segv.igs";
+  const ReaderCrashed e = library_crash(file);
+  EXPECT_EQ(e.signal(), SIGSEGV);
+  EXPECT_EQ(std::string(e.what()).rfind("OpenCASCADE reading " + file.string() + " crashed", 0), 0u) << e.what();
+}
+
+TEST(FuzzFinding, StepWhoseEdgesRecurseWithoutEndIsRefusedAsTheReadersCrash) {
+  // OCCT recursed through StepShape_OrientedEdge::EdgeEnd until the stack ran out.
+  const auto file = kRegressions / "cad_step/oriented-edge-recursion-occt-stack-overflow.step";
+  EXPECT_EQ(library_crash(file).signal(), SIGSEGV);
+}
+
 /// Feeds `file` to the reader the fuzz target `target` exercises.
 void read_as(const std::string& target, const std::filesystem::path& file) {
   if (target == "surface_json") (void)part_from_json(contents(file), file.string());
@@ -141,6 +183,10 @@ TEST(FuzzRegressions, EveryKeptInputIsRefusedOrReadWithoutCrashing) {
       SCOPED_TRACE(entry.path().string());
       try {
         read_as(dir.path().filename().string(), entry.path());
+      } catch (const ReaderCrashed& e) {
+        // The library crashed in its child (a signal); an exit without an answer would be a report
+        // of the sanitized build's in the child, i.e. a bug of ours.
+        EXPECT_NE(e.signal(), 0) << e.what();
       } catch (const InputError&) {
       }
     }
