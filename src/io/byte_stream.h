@@ -37,7 +37,7 @@ class ByteWriter {
   void put(const std::vector<T>& values) {
     put(values.size());
     if constexpr (byte_stream_detail::kPlain<T>) {
-      bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+      if (!values.empty()) bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
     } else {
       for (const T& v : values) put(v);
     }
@@ -64,7 +64,7 @@ class ByteReader {
       if constexpr (byte_stream_detail::kPlain<E>) {
         if (n > (bytes_.size() - at_) / sizeof(E)) throw std::runtime_error("a reader's answer is cut short");
         value.resize(n);
-        std::memcpy(static_cast<void*>(value.data()), take(n * sizeof(E)), n * sizeof(E));
+        if (n > 0) std::memcpy(static_cast<void*>(value.data()), take(n * sizeof(E)), n * sizeof(E));
       } else {
         value.reserve(n);
         for (std::size_t k = 0; k < n; ++k) value.push_back(get<E>());

@@ -102,6 +102,7 @@ TEST(ByteStream, ValuesVectorsStringsAndNestedVectorsComeBackInOrder) {
   out.put(std::string("face 7 (bspline)"));
   out.put(std::vector<std::vector<Vec2>>{{Vec2(0, 0), Vec2(1, 0)}, {}, {Vec2(0.5, 0.25)}});
   out.put(std::vector<std::string>{"a", "", "notes"});
+  out.put(std::vector<double>{});  // no data pointer to copy from or to (the fuzzer's finding)
   const std::string bytes = out.take();
 
   ByteReader in(bytes);
@@ -116,6 +117,7 @@ TEST(ByteStream, ValuesVectorsStringsAndNestedVectorsComeBackInOrder) {
   EXPECT_TRUE(loops[1].empty());
   EXPECT_EQ(loops[2][0], Vec2(0.5, 0.25));
   EXPECT_EQ(in.get<std::vector<std::string>>(), (std::vector<std::string>{"a", "", "notes"}));
+  EXPECT_TRUE(in.get<std::vector<double>>().empty());
   EXPECT_THROW((void)in.get<int>(), std::runtime_error);  // nothing left
 }
 
