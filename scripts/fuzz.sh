@@ -3,8 +3,6 @@
 # two at a time, each for a bounded time; fails if any target finds a crash, a leak, a timeout,
 # undefined behaviour or memory above the limit. docs/hostile-inputs.md, "Fuzzing".
 #   bash scripts/fuzz.sh [TARGET...]        the CI set (default) or the named ones (surface_json, mesh_ply, ...)
-# cad_iges is not in the default set: OCCT's IGES parser still crashes within a minute on a malformed
-# B-spline surface entity (tests/fuzz/known-crashes/cad_iges, docs/hostile-inputs.md); run it by name.
 # VCRF_FUZZ_SECONDS (default 60) per target; the STEP/IGES targets, whose OCCT reader is slow and not
 # instrumented, get VCRF_FUZZ_CAD_SECONDS (default 30). A crashing input is written to
 # build-asan/fuzz-artifacts/TARGET-crash-...; new corpus entries go to build-asan/fuzz-corpus/TARGET
@@ -15,7 +13,7 @@ root=$PWD
 bin=$root/build-asan/tests/fuzz
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(surface_json toolpath machine sweep_grid mesh_ply mesh_off mesh_stl mesh_obj cad_step)
+  targets=(surface_json toolpath machine sweep_grid mesh_ply mesh_off mesh_stl mesh_obj cad_step cad_iges)
 fi
 mkdir -p build-asan/fuzz-artifacts build-asan/fuzz-logs
 
