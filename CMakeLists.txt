@@ -13,6 +13,7 @@ option(VCRF_BUILD_BENCHMARKS "Build the ray-kernel micro-benchmarks (when Google
 option(VCRF_WARNINGS_AS_ERRORS "Treat warnings as errors (top-level builds only)" ON)
 option(VCRF_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (any report aborts)" OFF)
 option(VCRF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+option(VCRF_PRECOMPILE_HEADERS "Precompile the standard library, Eigen, gtest and boost::program_options headers" ON)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(VCRF_TOP_LEVEL ON)
@@ -48,8 +49,12 @@ endforeach()
 
 add_library(vcrf_warnings INTERFACE)
 target_compile_options(vcrf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-  # GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O3 (GCC bug 105651).
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  # GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O3 (GCC bug 105651),
+  # and with the standard headers precompiled false -Wstringop-overflow and -Warray-bounds ones there
+  # too (a memcpy bound "between 2^63 and 2^64" in "," + std::string, in 8 files). The sanitized build
+  # (clang, ASan) still checks bounds, at run time.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<BOOL:${VCRF_PRECOMPILE_HEADERS}>>:-Wno-stringop-overflow -Wno-array-bounds>)
 if(VCRF_TOP_LEVEL AND VCRF_WARNINGS_AS_ERRORS)
   target_compile_options(vcrf_warnings INTERFACE -Werror)
 endif()
@@ -69,6 +74,17 @@ if(VCRF_SANITIZE AND NOT VCRF_SANITIZE_CGAL_SOURCES)
 else()
   set(VCRF_UNINSTRUMENTED_OPTIONS)
 endif()
+
+# Precompiled headers: the standard library and Eigen, which every translation unit parses (1.6 s of
+# each compile), and per target what most of its files add (gtest, boost::program_options). Units
+# with flags of their own (the CGAL units of a sanitized build, OCCT's) skip them.
+set(VCRF_COMMON_PCH <algorithm> <array> <cmath> <cstdio> <filesystem> <functional> <limits> <map> <memory>
+  <numbers> <optional> <sstream> <string> <vector> <Eigen/Core> <Eigen/Geometry>)
+function(vcrf_precompile target)
+  if(VCRF_PRECOMPILE_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${VCRF_COMMON_PCH} ${ARGN})
+  endif()
+endfunction()
 
 add_subdirectory(src)
 add_subdirectory(apps)

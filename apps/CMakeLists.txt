@@ -21,5 +21,6 @@ add_executable(vcrf
   vcrf/post_args.cpp)
 target_include_directories(vcrf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vcrf PRIVATE vcrf::core Boost::program_options nlohmann_json::nlohmann_json vcrf_warnings)
+vcrf_precompile(vcrf <boost/program_options.hpp>)
 # The plotting script vcrf plot runs, copied beside the binary (re-copied whenever it changes).
 configure_file(vcrf/vcrf_plot.py ${CMAKE_CURRENT_BINARY_DIR}/vcrf_plot.py COPYONLY)

@@ -69,6 +69,10 @@ set_source_files_properties(post/machine_test.cpp post/paper_run_round_trip_test
 # CGAL only for the oracle of mesh_height_grid_test (an AABB-tree ray cast).
 target_link_libraries(vcrf_tests PRIVATE vcrf::core CGAL::CGAL GTest::gtest GTest::gtest_main vcrf_warnings)
 set_source_files_properties(surface/mesh_height_grid_test.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
+vcrf_precompile(vcrf_tests <gtest/gtest.h>)
+# Flags of their own (clang refuses a precompiled header built without them).
+set_source_files_properties(post/machine_test.cpp post/paper_run_round_trip_test.cpp post/gcode_test.cpp
+  post/apt_test.cpp hostile/fuzz_findings_test.cpp surface/mesh_height_grid_test.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 gtest_discover_tests(vcrf_tests DISCOVERY_TIMEOUT 60)
 
 # Random and hostile geometry (issue 10 items 5 and 6): property tests over random parts, cutters and
@@ -80,6 +84,7 @@ add_executable(vcrf_geometry_tests
   geometry/hostile_geometry_test.cpp)
 target_include_directories(vcrf_geometry_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vcrf_geometry_tests PRIVATE vcrf::core GTest::gtest GTest::gtest_main vcrf_warnings)
+vcrf_precompile(vcrf_geometry_tests <gtest/gtest.h>)
 gtest_discover_tests(vcrf_geometry_tests DISCOVERY_TIMEOUT 60)
 
 # End to end: the command line, as a user runs it.
@@ -140,6 +145,7 @@ target_include_directories(vcrf_cad_import_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_include_directories(vcrf_cad_import_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(vcrf_cad_import_tests PRIVATE vcrf::core ${VCRF_OCCT_TOOLKITS} TKPrim TKBO TKGeomAlgo
   GTest::gtest GTest::gtest_main vcrf_warnings)
+vcrf_precompile(vcrf_cad_import_tests <gtest/gtest.h>)
 gtest_discover_tests(vcrf_cad_import_tests DISCOVERY_TIMEOUT 60)
 
 # The CAD parts the command-line tests plan on, written through OCCT (tests/part/write_cad_samples.cpp).

@@ -352,8 +352,15 @@ void write_toolpath_csv(const Toolpath& path, std::ostream& out) {
     row = std::to_string(p.pass) + "," + std::to_string(p.index) + "," + std::string(to_string(p.kind));
     for (double x : {p.footprint.x(), p.footprint.y(), p.tip.x(), p.tip.y(), p.tip.z(), p.axis.x(), p.axis.y(),
                      p.axis.z(), p.drop_z, p.tilt_deg})
-      row += "," + number(x);
-    row += "," + point(p.p1) + "," + point(p.p2) + "\n";
+    {
+      row += ',';
+      row += number(x);
+    }
+    row += ',';
+    row += point(p.p1);
+    row += ',';
+    row += point(p.p2);
+    row += '\n';
     out << row;
   }
 }
