@@ -33,6 +33,9 @@ expect_refusal "boundary off the part" "entirely off the part" plan --x-start 50
 expect_refusal "footprint off the part" "entirely off the surface" plan --positions-only --x-start 500 --x-end 600 --out "$work/out.csv"
 expect_refusal "unwritable output" "cannot write output" plan --out "$work/no/such/dir/out.csv"
 expect_refusal "unknown option" "unrecognised option" plan --frobnicate --out "$work/out.csv"
+# Not an abbreviation of --part-name (boost's guessing planned the default surface under that name).
+expect_refusal "abbreviated option" "unrecognised option '--part'" plan --part "$work/none.step" --out "$work/out.csv"
+expect_refusal "abbreviated option (sweep merge)" "unrecognised option '--allow'" sweep merge --allow "$work/a.csv" --out "$work/m.csv"
 expect_refusal "bad format" "unknown toolpath format" plan --format xml --out "$work/out.csv"
 expect_refusal "missing toolpath" "cannot read toolpath" verify --toolpath "$work/none.csv"
 printf 'a,b,c\n' > "$work/bad.csv"
