@@ -34,6 +34,7 @@ target_compile_options(vcrf_fuzz_readers PUBLIC -fsanitize=fuzzer-no-link ${VCRF
 target_link_libraries(vcrf_fuzz_readers
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json assimp::assimp ${VCRF_OCCT_TOOLKITS} vcrf_warnings)
+vcrf_precompile(vcrf_fuzz_readers)
 
 # vcrf_add_fuzzer(NAME SOURCE [DEFINITION d] [LIBRARIES l...]): the executable fuzz_NAME.
 function(vcrf_add_fuzzer name source)
