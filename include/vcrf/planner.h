@@ -17,6 +17,22 @@
 
 namespace vcrf {
 
+struct AxialTouchScratch;  // src/planner/axial_clearance.h
+
+/// Memory Planner::axial_gap reuses from one call to the next (one value per sample of the surface):
+/// one per thread, for callers that measure many gaps (the chord check of segment refinement).
+class AxialGapScratch {
+ public:
+  AxialGapScratch();
+  ~AxialGapScratch();
+  AxialGapScratch(AxialGapScratch&&) noexcept;
+  AxialGapScratch& operator=(AxialGapScratch&&) noexcept;
+
+ private:
+  friend class Planner;
+  std::unique_ptr<AxialTouchScratch> touch_;
+};
+
 /// Which sense of rotation about the pseudo-insert axis to use when both find a contact.
 enum class TiltSense {
   Smaller,   ///< the one reaching two contacts, then the smaller |beta| (default)
@@ -125,7 +141,8 @@ class Planner {
   /// the exact surface (the clearance surface if the planner's surface names one, else its own): > 0
   /// clear by that much, < 0 inside the part by that much (mm). The closed form of the vertical drop
   /// in the tool's frame (src/planner/axial_clearance.h), refined on the surface. None when no part of
-  /// the surface lies within reach of the tool moving along its axis. Thread-safe (scratch per call).
+  /// the surface lies within reach of the tool moving along its axis. Thread-safe (scratch per call, or
+  /// the caller's: the overload with an AxialGapScratch allocates nothing once the scratch has grown).
   /// The refinement ends once its last moves together gained less than `settle_mm`: where tool and
   /// surface nearly conform the touch is flat along a curve and a search down to the default crawls
   /// along it for 10^5-10^6 rays; a caller judging against a tolerance asks for a fraction of it (the
@@ -133,6 +150,7 @@ class Planner {
   /// on the paper's surfaces). The default is the drop's settle (kAxialTouchSettle, axial_clearance.h).
   /// @throw InputError if the tip or axis is not finite or the axis not of unit length.
   [[nodiscard]] std::optional<double> axial_gap(const ToolPosition& pose, double settle_mm = 1e-13) const;
+  [[nodiscard]] std::optional<double> axial_gap(const ToolPosition& pose, double settle_mm, AxialGapScratch& scratch) const;
 
  private:
   struct Impl;

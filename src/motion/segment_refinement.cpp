@@ -96,6 +96,7 @@ class Refiner {
   const SegmentRefinementOptions& opt_;
   const PositionAcceptance& accept_;
   double limit_;
+  AxialGapScratch gap_scratch_;  // for the chord checks' gaps (one value per sample), reused
   std::vector<Node> nodes_;
   SegmentRefinementReport report_;
 
@@ -270,7 +271,7 @@ bool Refiner::check_chords_and_subdivide() {
     const Node& b = nodes_[i + 1];
     double deepest = 0, widest = 0;
     for (double s : kChordSamples) {
-      const std::optional<double> gap = planner_.axial_gap(motion_pose(a.pose, b.pose, s), gap_settle);
+      const std::optional<double> gap = planner_.axial_gap(motion_pose(a.pose, b.pose, s), gap_settle, gap_scratch_);
       if (!gap) continue;
       deepest = std::max(deepest, -*gap);
       widest = std::max(widest, *gap);

@@ -562,7 +562,17 @@ ToolPosition Planner::retilted(const ToolPosition& pos, double tilt_deg) const {
   return out;
 }
 
+AxialGapScratch::AxialGapScratch() : touch_(std::make_unique<AxialTouchScratch>()) {}
+AxialGapScratch::~AxialGapScratch() = default;
+AxialGapScratch::AxialGapScratch(AxialGapScratch&&) noexcept = default;
+AxialGapScratch& AxialGapScratch::operator=(AxialGapScratch&&) noexcept = default;
+
 std::optional<double> Planner::axial_gap(const ToolPosition& pose, double settle_mm) const {
+  AxialGapScratch scratch;
+  return axial_gap(pose, settle_mm, scratch);
+}
+
+std::optional<double> Planner::axial_gap(const ToolPosition& pose, double settle_mm, AxialGapScratch& gap_scratch) const {
   const bool finite = pose.tip.allFinite() && pose.axis.allFinite();
   constexpr double kUnitAxis = 1e-9;  // |axis| may differ from 1 by round-off only
   if (!finite || std::abs(pose.axis.norm() - 1) > kUnitAxis) {
@@ -572,8 +582,10 @@ std::optional<double> Planner::axial_gap(const ToolPosition& pose, double settle
     throw InputError(msg.str());
   }
   const ExactSurface exact = impl_->gap_surface();
-  AxialTouchScratch scratch;
-  scratch.by_sample.assign(exact.surface.samples().size(), kInf);
+  AxialTouchScratch& scratch = *gap_scratch.touch_;
+  // +infinity for every sample on entry (touch_along_axis leaves it so); sized for this surface.
+  const auto samples = static_cast<std::size_t>(exact.surface.samples().size());
+  if (scratch.by_sample.size() != samples) scratch.by_sample.assign(samples, kInf);
   const std::optional<AxialTouch> touch = touch_along_axis(exact, impl_->cutter, pose, impl_->step_stop_mm, scratch,
                                                            AxialRefinement::InParametersThenOnElements, settle_mm);
   if (!touch) return std::nullopt;
