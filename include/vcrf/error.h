@@ -14,12 +14,12 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A library we do not control (assimp, OpenCASCADE) crashed or ended while reading a file in its
+/// A library we do not control (assimp, OpenCASCADE) died of a signal while reading a file in its
 /// child process (src/io/reader_process.h): the file is refused, vcrf goes on.
 class ReaderCrashed : public InputError {
  public:
   ReaderCrashed(const std::string& message, int signal) : InputError(message), signal_(signal) {}
-  /// The signal that ended the reader (SIGSEGV, SIGABRT, ...), or 0 if it exited without an answer.
+  /// The signal that ended the reader (SIGSEGV, SIGABRT, ...).
   [[nodiscard]] int signal() const { return signal_; }
 
  private:

@@ -153,6 +153,7 @@ AssimpTriangles assimp_triangles_of(const std::string& bytes) {
   read.non_triangles = in.get<int>();
   read.vertices = in.get<std::vector<Vec3>>();
   read.triangles = in.get<std::vector<std::array<int, 3>>>();
+  if (!in.at_end()) throw std::runtime_error("the mesh reader's answer has bytes left over");
   return read;
 }
 
@@ -179,6 +180,14 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
   // assimp runs in a child process: a file it crashes on is refused, and vcrf goes on.
   AssimpTriangles read = assimp_triangles_of(
       read_in_child_process("assimp reading " + name, [&] { return to_bytes(read_with_assimp(name, options)); }));
+  // Checked again here: a library that corrupted memory without crashing could still have answered.
+  for (const Vec3& q : read.vertices)
+    if (!q.allFinite() || q.cwiseAbs().maxCoeff() > kMaxCoordinateMm)
+      throw InputError(name + ": a vertex is not finite or too far out (checked again after assimp)");
+  for (const auto& t : read.triangles)
+    for (const int k : t)
+      if (k < 0 || static_cast<std::size_t>(k) >= read.vertices.size())
+        throw InputError(name + ": assimp's answer names a vertex the mesh does not have");
   ImportedMesh out;
   out.meshes_in_file = read.meshes_in_file;
   out.mesh.vertices = std::move(read.vertices);

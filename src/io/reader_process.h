@@ -10,15 +10,18 @@ namespace vcrf {
 
 /// Runs `read` in a forked child process and returns the bytes it produced (its result, serialised;
 /// src/io/byte_stream.h). An InputError thrown in the child is thrown here again with its message,
-/// any other exception as std::runtime_error. If the child dies of a signal (the library crashed) or
-/// exits without an answer, throws ReaderCrashed whose message starts with `what` ("assimp reading
-/// part.off"). The child's fatal-signal handlers are reset (a sanitizer's or a fuzzer's included: its
-/// crash is the library's, not ours), it writes no core file and it ends with _exit (no atexit
-/// handlers, no flushing of the parent's buffered output twice). If the process cannot be forked,
-/// `read` runs here, unprotected.
+/// any other exception as std::runtime_error. If the child dies of a signal (the library crashed),
+/// throws ReaderCrashed whose message starts with `what` ("assimp reading part.off"); stopped from
+/// outside (SIGINT, SIGTERM, SIGHUP, SIGKILL), the message does not blame the file. A child that ends
+/// without a whole answer and without a signal (a sanitizer's report, an exit() inside the library) is
+/// an internal error: std::runtime_error. The child resets its fatal-signal and interrupt handlers (a
+/// sanitizer's, a fuzzer's or vcrf's own), writes no core file, sends what the library prints on
+/// stdout to stderr, dies with its parent and ends with _exit (no atexit handlers; stdio is flushed
+/// before the fork, so nothing is written twice). If no pipe or process can be made, `read` runs here,
+/// unprotected.
 ///
-/// fork() copies the calling thread only: call it before worker threads start or while none holds a
-/// lock the reader needs (the CLI reads its files before planning).
+/// fork() copies the calling thread only: call it while no other thread holds a lock the reader needs
+/// (vcrf's workers are joined after each plan, and no plan runs while a file is read).
 [[nodiscard]] std::string read_in_child_process(const std::string& what, const std::function<std::string()>& read);
 
 }  // namespace vcrf

@@ -230,8 +230,7 @@ void check_iges_layout(const std::string& name) {
 }
 
 ReadShape read_iges(const std::string& name, const CollectedOcctMessages& messages) {
-  check_iges_layout(name);
-  IGESControl_Reader reader;
+  IGESControl_Reader reader;  // the layout was checked before (check_iges_layout, in this process)
   read_in_millimetres();
   const IFSelect_ReturnStatus status = reader.ReadFile(name.c_str());
   if (status != IFSelect_RetDone) throw InputError(name + ": not a readable IGES file" + messages.quoted());
@@ -647,8 +646,9 @@ std::string to_bytes(const Part& part) {
 /// The part that to_bytes wrote, its faces named as import_face names them.
 Part part_of(const std::string& bytes, const std::string& name) {
   ByteReader in(bytes);
-  std::vector<PartFace> faces(in.get<std::size_t>());
-  for (PartFace& face : faces) {
+  std::vector<PartFace> faces;
+  for (auto n = in.get<std::size_t>(); n > 0; --n) {  // no count trusted for an allocation
+    PartFace& face = faces.emplace_back();
     NurbsData d;
     d.degree_u = in.get<int>();
     d.degree_v = in.get<int>();
@@ -660,8 +660,10 @@ Part part_of(const std::string& bytes, const std::string& name) {
     face.label = in.get<std::string>();
     face.surface = std::make_shared<NurbsPatch>(std::move(d), name + ": " + face.label);
   }
+  std::vector<std::string> notes = in.get<std::vector<std::string>>();
+  if (!in.at_end()) throw std::runtime_error(name + ": the CAD reader's answer has bytes left over");
   Part part = Part::of_faces(name, std::move(faces));
-  for (std::string& note : in.get<std::vector<std::string>>()) part.add_note(std::move(note));
+  for (std::string& note : notes) part.add_note(std::move(note));
   return part;
 }
 
@@ -676,7 +678,9 @@ Part import_cad(const std::filesystem::path& file, const CadImportOptions& optio
   if (!(options.trim_tolerance_mm > 0) || !std::isfinite(options.trim_tolerance_mm))
     throw InputError(name + ": the trim tolerance must be a positive number of mm");
   check_readable(file, name);
-  // OpenCASCADE runs in a child process: a file it crashes on is refused, and vcrf goes on.
+  if (*format == CadFormat::iges) check_iges_layout(name);  // text only: here, where a fuzzer sees it
+  // OpenCASCADE (and our conversion of what it read) runs in a child process: a file it crashes on is
+  // refused, and vcrf goes on.
   return part_of(read_in_child_process("OpenCASCADE reading " + name,
                                        [&] { return to_bytes(import_here(name, *format, options)); }),
                  name);

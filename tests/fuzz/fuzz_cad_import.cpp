@@ -18,11 +18,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const vcrf::Vec2 mid = 0.5 * (face.surface->param_lo() + face.surface->param_hi());
       vcrf::fuzz::require(vcrf::fuzz::finite(face.surface->point(mid)), "finite point");
     }
-  } catch (const vcrf::ReaderCrashed& crash) {
-    // OpenCASCADE crashed in its child process (a signal): refused, as a user would see it. A child that
-    // exited without an answer was stopped by a sanitizer report in our own code there.
-    vcrf::fuzz::require(crash.signal() != 0, "the reader's child ended by a sanitizer report, not a signal");
   } catch (const vcrf::InputError&) {
+    // Refused, by our checks or as the library's crash in its child (ReaderCrashed). A child that
+    // ended without a signal and without an answer (a sanitizer's report in our code there) is a
+    // std::runtime_error: it escapes, and libFuzzer reports it.
   }
   return 0;
 }

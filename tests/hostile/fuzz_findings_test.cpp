@@ -183,11 +183,9 @@ TEST(FuzzRegressions, EveryKeptInputIsRefusedOrReadWithoutCrashing) {
       SCOPED_TRACE(entry.path().string());
       try {
         read_as(dir.path().filename().string(), entry.path());
-      } catch (const ReaderCrashed& e) {
-        // The library crashed in its child (a signal); an exit without an answer would be a report
-        // of the sanitized build's in the child, i.e. a bug of ours.
-        EXPECT_NE(e.signal(), 0) << e.what();
       } catch (const InputError&) {
+        // Refused (ReaderCrashed: the library crashed in its child, by a signal). A sanitizer's report
+        // in our code in the child is a std::runtime_error, which fails the test.
       }
     }
   }

@@ -6,11 +6,13 @@
 
 #include <array>
 #include <csignal>
+#include <filesystem>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include <sys/mman.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "io/byte_stream.h"
@@ -83,10 +85,46 @@ TEST(ReaderProcess, AnAbortInTheChildIsACrash) {
   EXPECT_EQ(crash_of([]() -> std::string { std::abort(); }).signal(), SIGABRT);
 }
 
-TEST(ReaderProcess, AChildThatExitsWithoutAnAnswerIsACrashWithoutASignal) {
-  const ReaderCrashed e = crash_of([]() -> std::string { ::_exit(7); });
-  EXPECT_EQ(e.signal(), 0);
-  EXPECT_NE(std::string(e.what()).find("exit code 7"), std::string::npos) << e.what();
+TEST(ReaderProcess, AChildThatExitsWithoutAnAnswerIsAnInternalErrorNotARefusal) {
+  // What a sanitizer's report in our own code in the child looks like: an exit, no signal.
+  try {
+    (void)read_in_child_process("the reader of f.off", []() -> std::string { ::_exit(7); });
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    FAIL() << "taken for bad input: " << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("exit code 7"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReaderProcess, AReaderStoppedFromOutsideDoesNotBlameTheFile) {
+  const ReaderCrashed e = crash_of([]() -> std::string {
+    ::raise(SIGTERM);
+    return "";
+  });
+  EXPECT_EQ(e.signal(), SIGTERM);
+  EXPECT_NE(std::string(e.what()).find("was stopped"), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).find("malformed"), std::string::npos) << e.what();
+}
+
+/// The file descriptors this process has open.
+int open_descriptors() {
+  int n = 0;
+  for ([[maybe_unused]] const auto& fd : std::filesystem::directory_iterator("/proc/self/fd")) ++n;
+  return n;
+}
+
+TEST(ReaderProcess, LeavesNoDescriptorOpenAndNoChildBehind) {
+  (void)read_in_child_process("reader", [] { return std::string("warm-up"); });
+  const int before = open_descriptors();
+  for (int k = 0; k < 20; ++k) {
+    (void)read_in_child_process("reader", [] { return std::string("x"); });
+    (void)crash_of([]() -> std::string { std::abort(); });
+    EXPECT_THROW((void)read_in_child_process("reader", []() -> std::string { throw InputError("no"); }), InputError);
+  }
+  EXPECT_EQ(open_descriptors(), before);
+  int status = 0;
+  EXPECT_EQ(::waitpid(-1, &status, WNOHANG), -1) << "a child left to reap";  // ECHILD: none at all
 }
 
 TEST(ReaderProcess, TheParentGoesOnAfterTheChildsCrash) {
@@ -118,7 +156,19 @@ TEST(ByteStream, ValuesVectorsStringsAndNestedVectorsComeBackInOrder) {
   EXPECT_EQ(loops[2][0], Vec2(0.5, 0.25));
   EXPECT_EQ(in.get<std::vector<std::string>>(), (std::vector<std::string>{"a", "", "notes"}));
   EXPECT_TRUE(in.get<std::vector<double>>().empty());
+  EXPECT_TRUE(in.at_end());
   EXPECT_THROW((void)in.get<int>(), std::runtime_error);  // nothing left
+}
+
+TEST(ByteStream, ACountBeyondTheBytesLeftIsRefusedBeforeAnythingIsAllocated) {
+  for (const std::size_t count : {std::size_t{1} << 60, std::size_t{1000}}) {
+    ByteWriter out;
+    out.put(count);  // a vector of that many strings, or doubles, with nothing after the count
+    const std::string bytes = out.take();
+    EXPECT_THROW((void)ByteReader(bytes).get<std::vector<std::string>>(), std::runtime_error);
+    EXPECT_THROW((void)ByteReader(bytes).get<std::vector<double>>(), std::runtime_error);
+    EXPECT_THROW((void)ByteReader(bytes).get<std::vector<Vec3>>(), std::runtime_error);
+  }
 }
 
 TEST(ByteStream, ACutShortAnswerIsRefusedNotReadPastItsEnd) {
