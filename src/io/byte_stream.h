@@ -24,6 +24,13 @@ template <class E, class A>
 struct is_vector<std::vector<E, A>> : std::true_type {};
 /// Copied as its bytes: trivially copyable, not a pointer (an address means nothing in another
 /// process), not bool or an enum (a byte read back need not be one of their values).
+/// The fewest bytes an element that is not plain takes: a matrix its scalars, a string or a vector
+/// its count.
+template <class E>
+constexpr std::size_t least_bytes() {
+  if constexpr (fixed_matrix<E>::value) return sizeof(typename E::Scalar) * E::SizeAtCompileTime;
+  else return sizeof(std::size_t);
+}
 template <class T>
 constexpr bool kPlain = std::is_trivially_copyable_v<T> && !std::is_pointer_v<T> && !std::is_same_v<T, bool> &&
                         !std::is_enum_v<T>;
@@ -83,8 +90,7 @@ class ByteReader {
         value.resize(n);
         if (n > 0) std::memcpy(static_cast<void*>(value.data()), take(n * sizeof(E)), n * sizeof(E));
       } else {
-        // Every element takes at least its own count (a string, a vector) or a scalar (a matrix).
-        if (n > left() / sizeof(double)) throw std::runtime_error("a reader's answer is cut short");
+        if (n > left() / least_bytes<E>()) throw std::runtime_error("a reader's answer is cut short");
         value.reserve(n);
         for (std::size_t k = 0; k < n; ++k) value.push_back(get<E>());
       }

@@ -191,10 +191,8 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
   ImportedMesh out;
   out.meshes_in_file = read.meshes_in_file;
   out.mesh.vertices = std::move(read.vertices);
-  const int non_triangles = read.non_triangles;
-  const std::vector<std::array<int, 3>>& raw = read.triangles;
   const std::vector<int> remap = join_coincident_vertices(out.mesh.vertices);
-  for (const auto& r : raw) {
+  for (const auto& r : read.triangles) {
     const std::array<int, 3> t{remap[r[0]], remap[r[1]], remap[r[2]]};
     const auto& v = out.mesh.vertices;
     if (degenerate(v[t[0]], v[t[1]], v[t[2]])) {
@@ -207,11 +205,11 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
     if (out.degenerate_triangles_dropped > 0)
       throw InputError(name + ": every triangle is degenerate (zero area): nothing to machine");
     throw InputError(name + ": the file holds no triangles" +
-                     (non_triangles > 0 ? " (only points or lines)" : std::string()));
+                     (read.non_triangles > 0 ? " (only points or lines)" : std::string()));
   }
   count_edges(out);
-  if (non_triangles > 0)
-    out.warnings.push_back(std::to_string(non_triangles) + " points or lines ignored");
+  if (read.non_triangles > 0)
+    out.warnings.push_back(std::to_string(read.non_triangles) + " points or lines ignored");
   if (out.degenerate_triangles_dropped > 0)
     out.warnings.push_back(std::to_string(out.degenerate_triangles_dropped) + " degenerate (zero-area) triangles dropped");
   if (out.boundary_edges > 0)

@@ -117,12 +117,14 @@ std::string read_in_child_process(const std::string& what, const std::function<s
   std::string answer;
   try {
     char buffer[1 << 16];
+    bool reserved = false;
     for (;;) {
       const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) break;
       answer.append(buffer, static_cast<std::size_t>(n));
-      if (answer.size() == kHeader) {  // the length is known: room for all of it at once
+      if (!reserved && answer.size() >= kHeader) {  // the length is known: room for all of it at once
+        reserved = true;
         std::uint64_t size = 0;
         std::memcpy(&size, answer.data() + 1, sizeof size);
         if (size < answer.max_size() - kHeader) answer.reserve(kHeader + size);

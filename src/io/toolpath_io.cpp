@@ -351,8 +351,7 @@ void write_toolpath_csv(const Toolpath& path, std::ostream& out) {
   for (const ToolPosition& p : path.positions) {
     row = std::to_string(p.pass) + "," + std::to_string(p.index) + "," + std::string(to_string(p.kind));
     for (double x : {p.footprint.x(), p.footprint.y(), p.tip.x(), p.tip.y(), p.tip.z(), p.axis.x(), p.axis.y(),
-                     p.axis.z(), p.drop_z, p.tilt_deg})
-    {
+                     p.axis.z(), p.drop_z, p.tilt_deg}) {
       row += ',';
       row += number(x);
     }

@@ -562,7 +562,14 @@ std::vector<int> selected_faces(const CadImportOptions& options, int count, cons
   return chosen;
 }
 
-Part import_shape(const ReadShape& read, const std::string& name, const CadImportOptions& options) {
+/// What the child process reads from a file: the part's faces and its notes (the Part itself, with
+/// its bounds, is made once, in the parent).
+struct ImportedFaces {
+  std::vector<PartFace> faces;
+  std::vector<std::string> notes;
+};
+
+ImportedFaces import_shape(const ReadShape& read, const std::string& name, const CadImportOptions& options) {
   TopTools_IndexedMapOfShape faces;  // each face once, in the order the file gives them
   TopExp::MapShapes(read.shape, TopAbs_FACE, faces);
   if (faces.Extent() == 0) {
@@ -605,15 +612,16 @@ Part import_shape(const ReadShape& read, const std::string& name, const CadImpor
   if (part_faces.empty())
     throw InputError(name + ": none of its " + plural(faces.Extent(), "face") + " could be read (" + face_notes.front() + ")");
 
-  Part part = Part::of_faces(name, std::move(part_faces));
-  part.add_note(read.format + " file, " + read.unit);
-  part.add_note(plural(faces.Extent(), "face") + " in the file, " + std::to_string(chosen.size() - skipped) + " read, " +
-                std::to_string(skipped) + " skipped");
-  for (std::string& n : face_notes) part.add_note(std::move(n));
-  return part;
+  ImportedFaces out;
+  out.faces = std::move(part_faces);
+  out.notes.push_back(read.format + " file, " + read.unit);
+  out.notes.push_back(plural(faces.Extent(), "face") + " in the file, " + std::to_string(chosen.size() - skipped) +
+                      " read, " + std::to_string(skipped) + " skipped");
+  for (std::string& n : face_notes) out.notes.push_back(std::move(n));
+  return out;
 }
 
-Part import_here(const std::string& name, CadFormat format, const CadImportOptions& options) {
+ImportedFaces import_here(const std::string& name, CadFormat format, const CadImportOptions& options) {
   try {
     const CollectedOcctMessages messages;
     const ReadShape read = format == CadFormat::step ? read_step(name, messages) : read_iges(name, messages);
@@ -624,11 +632,11 @@ Part import_here(const std::string& name, CadFormat format, const CadImportOptio
   }
 }
 
-/// An imported part as bytes, from the reader's child process: each face's NURBS, trim and label, the notes.
-std::string to_bytes(const Part& part) {
+/// What the child read, as bytes: each face's NURBS, trim and label, the notes.
+std::string to_bytes(const ImportedFaces& read) {
   ByteWriter out;
-  out.put(part.faces().size());
-  for (const PartFace& face : part.faces()) {
+  out.put(read.faces.size());
+  for (const PartFace& face : read.faces) {
     const NurbsData& d = dynamic_cast<const NurbsPatch&>(*face.surface).data();
     out.put(d.degree_u);
     out.put(d.degree_v);
@@ -639,7 +647,7 @@ std::string to_bytes(const Part& part) {
     out.put(face.trim);
     out.put(face.label);
   }
-  out.put(part.notes());
+  out.put(read.notes);
   return out.take();
 }
 
