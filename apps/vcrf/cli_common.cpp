@@ -127,11 +127,19 @@ void add_part_options(po::options_description& desc, PartArgs& args) {
       ("mesh-index", po::value(&args.load.mesh.mesh_index)->default_value(args.load.mesh.mesh_index),
        "mesh parts: which mesh of a multi-mesh file, from 0 (-1 joins them all)")
       ("faces", po::value(&args.faces)->default_value(args.faces),
-       "STEP and IGES parts: the faces to read, by index from 0 in the file's order (e.g. 0,2,5), or all");
+       "STEP and IGES parts: the faces to read, by index from 0 in the file's order (e.g. 0,2,5), or all")
+      ("read-time-limit", decimal_value(&args.read_time_limit_s),
+       "mesh, STEP and IGES parts: seconds the file's reader may take before the file is refused as "
+       "taking too long (0: no limit)");
 }
 
 PartLoadOptions PartArgs::options() const {
   PartLoadOptions out = load;
+  if (!(read_time_limit_s >= 0))
+    throw InputError("--read-time-limit must be a number of seconds, 0 or more (0: no limit), not " +
+                     shortest_decimal(read_time_limit_s));
+  out.mesh.time_limit_s = read_time_limit_s;
+  out.cad.time_limit_s = read_time_limit_s;
   out.cad.faces.clear();
   if (faces == "all") return out;
   std::size_t at = 0;

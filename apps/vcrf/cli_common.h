@@ -46,11 +46,12 @@ void add_body_options(po::options_description& desc, BodyArgs& args);
 struct PartArgs {
   PartLoadOptions load;
   std::string faces = "all";
+  double read_time_limit_s = MeshImportOptions{}.time_limit_s;  ///< both readers' (CadImportOptions has the same)
   /// @throw InputError for a --faces that is not "all" or a comma-separated list of indices from 0.
   [[nodiscard]] PartLoadOptions options() const;
 };
 
-/// Adds --scale, --mesh-index and --faces.
+/// Adds --scale, --mesh-index, --faces and --read-time-limit.
 void add_part_options(po::options_description& desc, PartArgs& args);
 
 /// Loads `spec` (vcrf::load_part) and prints what was read (the part's notes) to stderr unless

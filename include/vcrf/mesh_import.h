@@ -12,6 +12,9 @@ namespace vcrf {
 struct MeshImportOptions {
   double scale = 1.0;   ///< multiplies every coordinate: 25.4 for a file in inches, 1000 for metres
   int mesh_index = -1;  ///< which mesh of a multi-mesh file; -1 joins them all
+  /// Wall-clock seconds assimp may take on the file (in its child process) before the file is refused
+  /// as taking too long; 0: no limit.
+  double time_limit_s = 600;
 };
 
 /// The imported mesh and what was noticed about it. Problems that still allow planning are warnings.
@@ -30,7 +33,8 @@ struct ImportedMesh {
 /// Loads, triangulates and joins identical vertices (assimp), applies the scene's node transforms,
 /// scales, drops zero-area triangles.
 /// @throw InputError naming the file when it cannot be read, is not a mesh, is truncated, holds only
-/// points or lines, has non-finite coordinates, or names a mesh index it does not have.
+/// points or lines, has non-finite coordinates, names a mesh index it does not have, crashes assimp or
+/// takes it longer than the time limit.
 [[nodiscard]] ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOptions& options = {});
 
 }  // namespace vcrf

@@ -179,7 +179,7 @@ ImportedMesh import_mesh(const std::filesystem::path& file, const MeshImportOpti
   check_mesh_file_structure(file);  // before assimp, which trusts a file's counts and indices
   // assimp runs in a child process: a file it crashes on is refused, and vcrf goes on.
   AssimpTriangles read = assimp_triangles_of(
-      read_in_child_process("assimp reading " + name, [&] { return to_bytes(read_with_assimp(name, options)); }));
+      read_in_child_process("assimp reading " + name, options.time_limit_s, [&] { return to_bytes(read_with_assimp(name, options)); }));
   // Checked again here: a library that corrupted memory without crashing could still have answered.
   for (const Vec3& q : read.vertices)
     if (!q.allFinite() || q.cwiseAbs().maxCoeff() > kMaxCoordinateMm)

@@ -1,16 +1,20 @@
 #include "io/reader_process.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "vcrf/error.h"
 
@@ -96,9 +100,34 @@ int wait_for(pid_t pid) {
   }
 }
 
+/// Waits until `fd` can be read or `deadline` passes; false once it has passed.
+bool readable_before(int fd, std::chrono::steady_clock::time_point deadline) {
+  for (;;) {
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd p{fd, POLLIN, 0};
+    const int n = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1 << 30)));
+    if (n > 0) return true;  // data, end of file or an error: read() says which
+    if (n < 0 && errno != EINTR) return true;
+  }
+}
+
+std::string seconds_text(double s) {
+  std::ostringstream out;
+  out << s;
+  return out.str();
+}
+
 }  // namespace
 
-std::string read_in_child_process(const std::string& what, const std::function<std::string()>& read) {
+std::string read_in_child_process(const std::string& what, double time_limit_s,
+                                  const std::function<std::string()>& read) {
+  if (std::isnan(time_limit_s) || time_limit_s < 0)
+    throw InputError(what + ": the time limit must be a number of seconds, 0 or more");
+  const bool limited = time_limit_s > 0 && time_limit_s < 1e9;  // beyond 30 years: no limit
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(limited ? time_limit_s : 0.0));
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return read();
   std::fflush(nullptr);  // nothing buffered twice
@@ -115,10 +144,15 @@ std::string read_in_child_process(const std::string& what, const std::function<s
   }
   ::close(fds[1]);
   std::string answer;
+  bool timed_out = false;
   try {
     char buffer[1 << 16];
     bool reserved = false;
     for (;;) {
+      if (limited && !readable_before(fds[0], deadline)) {
+        timed_out = true;
+        break;
+      }
       const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) break;
@@ -137,6 +171,12 @@ std::string read_in_child_process(const std::string& what, const std::function<s
     throw;
   }
   ::close(fds[0]);
+  if (timed_out) {
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+    throw InputError(what + " took longer than " + seconds_text(time_limit_s) +
+                     " s, the time limit for reading a file; it was stopped and nothing was read from it");
+  }
   const int status = wait_for(pid);
   if (status != -1 && WIFSIGNALED(status)) {
     const int s = WTERMSIG(status);

@@ -18,10 +18,15 @@ namespace vcrf {
 /// sanitizer's, a fuzzer's or vcrf's own), writes no core file, sends what the library prints on
 /// stdout to stderr, dies with its parent and ends with _exit (no atexit handlers; stdio is flushed
 /// before the fork, so nothing is written twice). If no pipe or process can be made, `read` runs here,
-/// unprotected.
+/// unprotected (and without a time limit).
+///
+/// A child still running `time_limit_s` seconds (wall clock) after the fork is killed and InputError
+/// says so ("... took longer than 600 s, the time limit; it was stopped and nothing was read"): a
+/// reader that loops on a malformed file must not hang a sweep. 0 or infinity: no limit.
 ///
 /// fork() copies the calling thread only: call it while no other thread holds a lock the reader needs
 /// (vcrf's workers are joined after each plan, and no plan runs while a file is read).
-[[nodiscard]] std::string read_in_child_process(const std::string& what, const std::function<std::string()>& read);
+[[nodiscard]] std::string read_in_child_process(const std::string& what, double time_limit_s,
+                                               const std::function<std::string()>& read);
 
 }  // namespace vcrf

@@ -689,7 +689,7 @@ Part import_cad(const std::filesystem::path& file, const CadImportOptions& optio
   if (*format == CadFormat::iges) check_iges_layout(name);  // text only: here, where a fuzzer sees it
   // OpenCASCADE (and our conversion of what it read) runs in a child process: a file it crashes on is
   // refused, and vcrf goes on.
-  return part_of(read_in_child_process("OpenCASCADE reading " + name,
+  return part_of(read_in_child_process("OpenCASCADE reading " + name, options.time_limit_s,
                                        [&] { return to_bytes(import_here(name, *format, options)); }),
                  name);
 }

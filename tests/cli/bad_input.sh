@@ -34,6 +34,11 @@ expect_refusal "footprint off the part" "entirely off the surface" plan --positi
 expect_refusal "unwritable output" "cannot write output" plan --out "$work/no/such/dir/out.csv"
 expect_refusal "unknown option" "unrecognised option" plan --frobnicate --out "$work/out.csv"
 # Not an abbreviation of --part-name (boost's guessing planned the default surface under that name).
+# A reader past its time limit is stopped and the file refused (a 45k-triangle STL takes assimp far
+# more than 1 ms); a negative limit is refused before anything is read.
+meshes="$(dirname "$0")/../../meshes"
+expect_refusal "reader past its time limit" "took longer than 0.001 s, the time limit" plan --surface "$meshes/convex-fine.stl" --read-time-limit 0.001 --out "$work/out.csv"
+expect_refusal "negative read time limit" "read-time-limit must be a number of seconds" plan --surface "$meshes/convex-coarse.stl" --read-time-limit -1 --out "$work/out.csv"
 expect_refusal "abbreviated option" "unrecognised option '--part'" plan --part "$work/none.step" --out "$work/out.csv"
 expect_refusal "abbreviated option (sweep merge)" "unrecognised option '--allow'" sweep merge --allow "$work/a.csv" --out "$work/m.csv"
 expect_refusal "bad format" "unknown toolpath format" plan --format xml --out "$work/out.csv"

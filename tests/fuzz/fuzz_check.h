@@ -19,6 +19,11 @@ inline void require(bool ok, const char* what) {
   if (!ok) fail(what);
 }
 
+/// Seconds a foreign reader may take on one input before import_mesh/import_cad refuse it as too slow:
+/// well below scripts/fuzz.sh's libFuzzer -timeout (10 s), so that a library looping on a malformed
+/// file is a refusal, as a user sees it (--read-time-limit), and a timeout is left to our own code.
+inline constexpr double kReaderTimeLimitS = 4;
+
 inline bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
 }  // namespace vcrf::fuzz

@@ -7,6 +7,7 @@
 #include <array>
 #include <csignal>
 #include <filesystem>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -22,10 +23,12 @@
 namespace vcrf {
 namespace {
 
+constexpr double kLimit = 120;  // s: far more than any reader here takes
+
 /// The ReaderCrashed a child that does `crash` ends in (fails the test if it is not one).
 ReaderCrashed crash_of(const std::function<std::string()>& crash) {
   try {
-    (void)read_in_child_process("the reader of f.off", crash);
+    (void)read_in_child_process("the reader of f.off", kLimit, crash);
   } catch (const ReaderCrashed& e) {
     return e;
   } catch (const std::exception& e) {
@@ -38,19 +41,19 @@ ReaderCrashed crash_of(const std::function<std::string()>& crash) {
 TEST(ReaderProcess, ReturnsTheChildsBytesWhole) {
   std::string big(3'000'000, 'x');  // more than a pipe holds: the parent must read while the child writes
   big[1'234'567] = '\0';
-  EXPECT_EQ(read_in_child_process("reader", [&] { return big; }), big);
-  EXPECT_EQ(read_in_child_process("reader", [] { return std::string(); }), "");
+  EXPECT_EQ(read_in_child_process("reader", kLimit, [&] { return big; }), big);
+  EXPECT_EQ(read_in_child_process("reader", kLimit, [] { return std::string(); }), "");
 }
 
 TEST(ReaderProcess, RunsTheReaderInAnotherProcess) {
   const pid_t parent = ::getpid();
-  const std::string child = read_in_child_process("reader", [] { return std::to_string(::getpid()); });
+  const std::string child = read_in_child_process("reader", kLimit, [] { return std::to_string(::getpid()); });
   EXPECT_NE(child, std::to_string(parent));
 }
 
 TEST(ReaderProcess, AnInputErrorInTheChildIsThrownHereWithItsMessage) {
   try {
-    (void)read_in_child_process("reader", []() -> std::string { throw InputError("f.off: line 3: 2 values, 3 expected"); });
+    (void)read_in_child_process("reader", kLimit, []() -> std::string { throw InputError("f.off: line 3: 2 values, 3 expected"); });
     FAIL() << "no error";
   } catch (const ReaderCrashed& e) {
     FAIL() << "a refusal is not a crash: " << e.what();
@@ -61,7 +64,7 @@ TEST(ReaderProcess, AnInputErrorInTheChildIsThrownHereWithItsMessage) {
 
 TEST(ReaderProcess, AnotherExceptionInTheChildIsARuntimeErrorNamingTheReader) {
   try {
-    (void)read_in_child_process("the reader of f.off", []() -> std::string { throw std::bad_alloc(); });
+    (void)read_in_child_process("the reader of f.off", kLimit, []() -> std::string { throw std::bad_alloc(); });
     FAIL() << "no error";
   } catch (const InputError& e) {
     FAIL() << "not input: " << e.what();
@@ -88,7 +91,7 @@ TEST(ReaderProcess, AnAbortInTheChildIsACrash) {
 TEST(ReaderProcess, AChildThatExitsWithoutAnAnswerIsAnInternalErrorNotARefusal) {
   // What a sanitizer's report in our own code in the child looks like: an exit, no signal.
   try {
-    (void)read_in_child_process("the reader of f.off", []() -> std::string { ::_exit(7); });
+    (void)read_in_child_process("the reader of f.off", kLimit, []() -> std::string { ::_exit(7); });
     FAIL() << "no error";
   } catch (const InputError& e) {
     FAIL() << "taken for bad input: " << e.what();
@@ -115,21 +118,46 @@ int open_descriptors() {
 }
 
 TEST(ReaderProcess, LeavesNoDescriptorOpenAndNoChildBehind) {
-  (void)read_in_child_process("reader", [] { return std::string("warm-up"); });
+  (void)read_in_child_process("reader", kLimit, [] { return std::string("warm-up"); });
   const int before = open_descriptors();
   for (int k = 0; k < 20; ++k) {
-    (void)read_in_child_process("reader", [] { return std::string("x"); });
+    (void)read_in_child_process("reader", kLimit, [] { return std::string("x"); });
     (void)crash_of([]() -> std::string { std::abort(); });
-    EXPECT_THROW((void)read_in_child_process("reader", []() -> std::string { throw InputError("no"); }), InputError);
+    EXPECT_THROW((void)read_in_child_process("reader", kLimit, []() -> std::string { throw InputError("no"); }), InputError);
   }
   EXPECT_EQ(open_descriptors(), before);
   int status = 0;
   EXPECT_EQ(::waitpid(-1, &status, WNOHANG), -1) << "a child left to reap";  // ECHILD: none at all
 }
 
+TEST(ReaderProcess, AReaderPastItsTimeLimitIsStoppedAndTheFileRefused) {
+  const int before = open_descriptors();
+  try {
+    (void)read_in_child_process("the reader of f.step", 0.2, []() -> std::string {
+      for (;;) ::pause();  // a reader looping on a malformed file
+    });
+    FAIL() << "no error";
+  } catch (const ReaderCrashed& e) {
+    FAIL() << "not a crash: " << e.what();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("the reader of f.step took longer than 0.2 s", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(open_descriptors(), before);
+  int status = 0;
+  EXPECT_EQ(::waitpid(-1, &status, WNOHANG), -1) << "the stopped child was not reaped";
+  // A limit that is not reached changes nothing; 0 is no limit.
+  EXPECT_EQ(read_in_child_process("reader", 0.0, [] {
+              ::usleep(300'000);
+              return std::string("late");
+            }),
+            "late");
+  EXPECT_THROW((void)read_in_child_process("reader", -1.0, [] { return std::string(); }), InputError);
+  EXPECT_THROW((void)read_in_child_process("reader", std::nan(""), [] { return std::string(); }), InputError);
+}
+
 TEST(ReaderProcess, TheParentGoesOnAfterTheChildsCrash) {
   (void)crash_of([]() -> std::string { std::abort(); });
-  EXPECT_EQ(read_in_child_process("reader", [] { return std::string("after"); }), "after");
+  EXPECT_EQ(read_in_child_process("reader", kLimit, [] { return std::string("after"); }), "after");
 }
 
 TEST(ByteStream, ValuesVectorsStringsAndNestedVectorsComeBackInOrder) {
