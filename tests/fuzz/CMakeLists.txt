@@ -31,6 +31,8 @@ add_library(vcrf_fuzz_readers STATIC
 target_include_directories(vcrf_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/include ${src})
 target_include_directories(vcrf_fuzz_readers SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(vcrf_fuzz_readers PUBLIC -fsanitize=fuzzer-no-link ${VCRF_FUZZ_SANITIZERS})
+target_compile_options(vcrf_fuzz_readers PRIVATE
+  -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/coverage_ignore.txt)
 target_link_libraries(vcrf_fuzz_readers
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json assimp::assimp ${VCRF_OCCT_TOOLKITS} vcrf_warnings)

@@ -18,7 +18,7 @@ class InputFile {
   /// `extension` with its dot: ".ply".
   explicit InputFile(const std::string& extension)
       : path_(std::filesystem::temp_directory_path() /
-              ("vcrf-fuzz-" + std::to_string(::getpid()) + extension)) {}
+              ("vcrf-fuzz-" + padded(::getpid()) + extension)) {}
   InputFile(const InputFile&) = delete;
   InputFile& operator=(const InputFile&) = delete;
   ~InputFile() {
@@ -39,6 +39,12 @@ class InputFile {
   }
 
  private:
+  /// The same length whatever the process: the path's length must not change what the fuzzer sees.
+  static std::string padded(pid_t pid) {
+    std::string digits = std::to_string(pid);
+    return std::string(digits.size() < 10 ? 10 - digits.size() : 0, '0') + digits;
+  }
+
   std::filesystem::path path_;
 };
 
