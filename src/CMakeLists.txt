@@ -3,6 +3,7 @@ add_library(vcrf_core
   surface/bezier_patch.cpp
   surface/nurbs_patch.cpp
   surface/nurbs_speed_bound.cpp
+  surface/nurbs_second_derivative_bound.cpp
   part/part.cpp
   part/moved_part.cpp
   part/planner_surface.cpp

@@ -40,6 +40,9 @@ class NurbsPatch final : public Face {
   [[nodiscard]] Vec3 point(const Vec2& uv) const override;
   [[nodiscard]] SurfaceJet jet(const Vec2& uv) const override;
   [[nodiscard]] Vec2 speed_bound() const override;
+  /// Proved (docs/nurbs.md, "Second-derivative bounds"); none across a crease (an interior knot of
+  /// multiplicity the degree).
+  [[nodiscard]] std::optional<Vec3> second_derivative_bound() const override;
   [[nodiscard]] Box3 hull_box() const override;
   [[nodiscard]] std::string_view kind() const override { return rational_ ? "nurbs" : "bspline"; }
 
@@ -52,6 +55,7 @@ class NurbsPatch final : public Face {
   std::vector<Eigen::Vector4d> homogeneous_;     // (w P, w) row-major, weights scaled to a maximum of 1
   std::vector<double> reciprocals_u_, reciprocals_v_;  // per span, the basis triangle's 1 / (knot differences)
   Vec2 speed_bound_;
+  std::optional<Vec3> second_derivative_bound_;
   Box3 hull_box_;
 };
 

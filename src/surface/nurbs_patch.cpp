@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "surface/bspline_basis.h"
+#include "surface/nurbs_second_derivative_bound.h"
 #include "surface/nurbs_speed_bound.h"
 #include "vcrf/error.h"
 #include "vcrf/input_limits.h"
@@ -165,9 +166,10 @@ NurbsPatch::NurbsPatch(NurbsData data, const std::string& origin) : data_(std::m
   bound_net.rows = rows_, bound_net.cols = cols_;
   bound_net.knots_u = data_.knots_u, bound_net.knots_v = data_.knots_v;
   bound_net.points = homogeneous_;
-  speed_bound_ = nurbs_speed_bound(std::move(bound_net), rational_);
+  speed_bound_ = nurbs_speed_bound(bound_net, rational_);
   if (!speed_bound_.allFinite())
     fail("the patch's derivatives are too large to bound (knot spans too short for the size of its control net)");
+  second_derivative_bound_ = nurbs_second_derivative_bound(std::move(bound_net), speed_bound_);
 }
 
 Vec2 NurbsPatch::param_lo() const {
@@ -235,6 +237,8 @@ SurfaceJet NurbsPatch::jet(const Vec2& uv) const {
 }
 
 Vec2 NurbsPatch::speed_bound() const { return speed_bound_; }
+
+std::optional<Vec3> NurbsPatch::second_derivative_bound() const { return second_derivative_bound_; }
 
 Box3 NurbsPatch::hull_box() const { return hull_box_; }
 

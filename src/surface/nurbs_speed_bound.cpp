@@ -163,18 +163,22 @@ double rational_bound_u(const HomogeneousNet& net) {
 
 }  // namespace
 
-Vec2 nurbs_speed_bound(HomogeneousNet net, bool rational) {
+void refine_for_bounds(HomogeneousNet& net) {
   const int spans_u = non_empty_spans(net.knots_u, net.degree_u, net.rows);
   const int spans_v = non_empty_spans(net.knots_v, net.degree_v, net.cols);
   const size_t budget_u = kMaxRefinedPoints / static_cast<size_t>(net.cols) / 2;
-  const int rounds_u = rounds_for(spans_u, net.rows, budget_u);
-  refine_u(net, rounds_u);
+  refine_u(net, rounds_for(spans_u, net.rows, budget_u));
   HomogeneousNet t = transposed(net);
   const size_t budget_v = kMaxRefinedPoints / static_cast<size_t>(t.cols);
   refine_u(t, rounds_for(spans_v, t.rows, budget_v));
-  const double bound_v = rational ? rational_bound_u(t) : polynomial_bound_u(t);
   net = transposed(t);
+}
+
+Vec2 nurbs_speed_bound(HomogeneousNet net, bool rational) {
+  refine_for_bounds(net);
   const double bound_u = rational ? rational_bound_u(net) : polynomial_bound_u(net);
+  const HomogeneousNet t = transposed(net);
+  const double bound_v = rational ? rational_bound_u(t) : polynomial_bound_u(t);
   return Vec2(bound_u, bound_v) * (1 + kRoundingMargin);
 }
 

@@ -16,6 +16,11 @@ struct HomogeneousNet {
   std::vector<Eigen::Vector4d> points;
 };
 
+/// Clamps both domains (end knots of multiplicity degree) and halves every non-empty knot span until
+/// each direction has about 16 of them (within a budget of control points): the same surface, its
+/// control points closer to it, so that window-wise bounds are tight (docs/nurbs.md).
+void refine_for_bounds(HomogeneousNet& net);
+
 /// Upper bounds of |S_u| and |S_v| over [knots_u[p], knots_u[rows]] x [knots_v[q], knots_v[cols]].
 /// The net is first refined by knot insertion (the same surface, smaller windows), then bounded: a
 /// polynomial patch by the convex hull of its hodograph's control points, a rational one by the

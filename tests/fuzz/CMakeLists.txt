@@ -19,6 +19,7 @@ add_library(vcrf_fuzz_readers STATIC
   ${src}/surface/bezier_patch.cpp
   ${src}/surface/nurbs_patch.cpp
   ${src}/surface/nurbs_speed_bound.cpp
+  ${src}/surface/nurbs_second_derivative_bound.cpp
   ${src}/io/mesh_import.cpp
   ${src}/io/reader_process.cpp
   ${src}/io/mesh_file_checks.cpp

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "support/nurbs_shapes.h"
@@ -362,6 +363,58 @@ TEST(NurbsPatch, SpeedBoundHoldsOnRandomPatches) {
   // The straight extrusion: |S_v| = 50 everywhere; the rational bound keeps part of a window's weight ratio.
   EXPECT_GE(cylinder.speed_bound().y(), 50);
   EXPECT_LE(cylinder.speed_bound().y(), 1.15 * 50);
+}
+
+/// The largest |S_uu|, |S_uv|, |S_vv| on a grid of (n + 1)^2 parameters.
+Vec3 sampled_second_derivatives(const Face& patch, int n) {
+  Vec3 out = Vec3::Zero();
+  for (int a = 0; a <= n; ++a)
+    for (int b = 0; b <= n; ++b) {
+      const auto j = patch.jet(lerp(patch, a / double(n), b / double(n)));
+      out = out.cwiseMax(Vec3(j.suu.norm(), j.suv.norm(), j.svv.norm()));
+    }
+  return out;
+}
+
+TEST(NurbsPatch, SecondDerivativeBoundHoldsOnRandomPatches) {
+  std::mt19937 rng(33);
+  const int degrees[][2] = {{2, 2}, {3, 2}, {5, 4}, {2, 5}, {3, 3}};
+  for (const auto& dq : degrees)
+    for (bool rational : {false, true})
+      for (int repeat : {1, 2}) {
+        if (repeat >= std::min(dq[0], dq[1])) continue;  // a knot of multiplicity the degree is a crease
+        for (int copy = 0; copy < 3; ++copy) {
+          const NurbsPatch patch(random_nurbs(rng, dq[0], dq[1], dq[0] + 3, dq[1] + 4, rational, repeat));
+          const std::optional<Vec3> bound = patch.second_derivative_bound();
+          ASSERT_TRUE(bound.has_value()) << dq[0] << "x" << dq[1];
+          const Vec3 sampled = sampled_second_derivatives(patch, 80);
+          const std::string what = std::to_string(dq[0]) + "x" + std::to_string(dq[1]) + (rational ? " rational" : "") +
+                                   " repeat " + std::to_string(repeat);
+          for (int k = 0; k < 3; ++k) {
+            EXPECT_GE((*bound)[k], sampled[k]) << what << " component " << k;
+            // Tight enough to be useful (measured: B-splines within 1.06 of the grid's maximum, these
+            // rational patches, weights 0.3 to 3 at random, within 1.3 to 5.7).
+            EXPECT_LE((*bound)[k], (rational ? 8 : 1.2) * sampled[k] + 1e-9) << what << " component " << k;
+          }
+        }
+      }
+}
+
+TEST(NurbsPatch, SecondDerivativeBoundOfTheCylinderAndNoneAcrossACrease) {
+  const NurbsPatch cylinder(test::half_cylinder(20, 50));
+  const std::optional<Vec3> bound = cylinder.second_derivative_bound();
+  ASSERT_TRUE(bound.has_value());
+  const Vec3 sampled = sampled_second_derivatives(cylinder, 200);
+  EXPECT_GE(bound->x(), sampled.x());
+  EXPECT_LE(bound->x(), 2 * sampled.x());  // measured 1.8
+  EXPECT_GE(bound->y(), sampled.y());  // S_uv: the extrusion's is zero, the bound need not be
+  EXPECT_LE(bound->z(), 1e-9);         // straight along v: S_vv = 0, and the weights do not vary along v
+  // The cylinder's arcs meet at a double knot, tangent: not a crease. Random control points at a
+  // double knot in degree 2 (or any knot in degree 1) make one: S_u jumps, and a bound span by span
+  // would say nothing across it.
+  std::mt19937 rng(5);
+  EXPECT_FALSE(NurbsPatch(random_nurbs(rng, 2, 3, 6, 7, false, 2)).second_derivative_bound().has_value());
+  EXPECT_FALSE(NurbsPatch(random_nurbs(rng, 1, 1, 4, 4, false)).second_derivative_bound().has_value());
 }
 
 TEST(NurbsPatch, HullBoxContainsTheSurface) {

@@ -2,7 +2,8 @@
 // conforming cases: a torus lying in a trough whose radius is within a micrometre of its insert's, with
 // a micrometre ripple, so that the depth is nearly flat along a strip with many maxima. Brute force is
 // a dense exact evaluation (4 um apart) refined by a fine pattern search of its own; the verifier must
-// come within its slack below it and never above it, and its proved bound must hold.
+// come within its slack below it and never above it, and its proved bound must hold. The same on an
+// exact rational NURBS trough (NurbsPatch's proved second-derivative bounds).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "support/analytic_faces.h"
+#include "vcrf/nurbs_patch.h"
 #include "vcrf/verifier.h"
 
 namespace vcrf {
@@ -110,6 +112,57 @@ TEST_P(ExhaustiveSearch, MatchesBruteForceOnANearlyConformingTrough) {
     EXPECT_TRUE(c.gouge) << "a gouge beyond the slack is never missed";
   }
 }
+
+/// The same trough without its ripple as a rational NURBS patch (the face kind CAD files give): the arc
+/// t in [0, 0.7] of radius r about (y, z) = (Ro, 0), one rational quadratic segment (middle weight
+/// cos(0.35), The NURBS Book eq. 7.8), straight along x from -3 to 3.
+NurbsData nurbs_trough(double r) {
+  const double half = 0.35, w = std::cos(half);
+  const Vec2 axis(kTorus.ro, 0);
+  const Vec2 yz[3] = {axis + r * Vec2(0, -1), axis + r / w * Vec2(std::sin(half), -std::cos(half)),
+                      axis + r * Vec2(std::sin(2 * half), -std::cos(2 * half))};
+  NurbsData d;
+  d.degree_u = 1, d.degree_v = 2;
+  d.knots_u = {0, 0, 1, 1};
+  d.knots_v = {0, 0, 0, 1, 1, 1};
+  for (double x : {-3.0, 3.0}) {
+    d.control_points.push_back({Vec3(x, yz[0].x(), yz[0].y()), Vec3(x, yz[1].x(), yz[1].y()), Vec3(x, yz[2].x(), yz[2].y())});
+    d.weights.push_back({1, w, 1});
+  }
+  return d;
+}
+
+class ExhaustiveSearchOnNurbs : public ::testing::TestWithParam<double> {};
+
+TEST_P(ExhaustiveSearchOnNurbs, MatchesBruteForceOnANearlyConformingRationalTrough) {
+  const double gap = GetParam();
+  const auto face = std::make_shared<NurbsPatch>(nurbs_trough(kTorus.ri + gap));
+  ASSERT_TRUE(face->second_derivative_bound().has_value());
+  const Part part = test::part_of_face(face, "nurbs trough");
+  ToolPosition pos;
+  pos.tip = Vec3(0.2, 0, -kTorus.ri);
+  pos.axis = Vec3(0, 0, 1);
+  Toolpath path;
+  path.positions = {pos};
+  VerifyOptions opt;
+  opt.check_motion = false;
+  const VerifyReport report = verify_toolpath(path, part, kTorus, opt);
+  const double truth = brute_force_depth(*face, kTorus, Vec3(0.2, 0, 0), 0.004);
+  const PositionCheck& c = report.checks.at(0);
+  const double slack = 0.1 * opt.tolerance_mm;
+  std::printf("nurbs gap %g: brute force %.9f, exhaustive %.9f (bound %.9f, %lld cells)\n", gap, truth,
+              c.max_penetration_mm, c.depth_bound_mm, c.bound_cells);
+  EXPECT_NEAR(truth, -gap, 1e-9) << "the exact trough: the depth is minus the gap along the whole arc";
+  EXPECT_TRUE(report.second_order_bound);
+  EXPECT_FALSE(c.undecided);
+  EXPECT_GE(c.max_penetration_mm, truth - slack);
+  EXPECT_LE(c.max_penetration_mm, truth + 1e-9);
+  EXPECT_GE(c.depth_bound_mm, truth - 1e-9);
+  EXPECT_LE(c.depth_bound_mm, c.max_penetration_mm + slack + 1e-12);
+  EXPECT_EQ(c.gouge, truth > opt.tolerance_mm);
+}
+
+INSTANTIATE_TEST_SUITE_P(RationalTroughs, ExhaustiveSearchOnNurbs, ::testing::Values(1e-3, -0.5e-3, -0.95e-3, -1.05e-3, -2e-3));
 
 INSTANTIATE_TEST_SUITE_P(Troughs, ExhaustiveSearch,
                          ::testing::Values(Case{1e-3, 1.9e-3, 0.0}, Case{0.0, 1e-3, 0.37}, Case{-0.5e-3, 0.0, 0.0},
