@@ -1,5 +1,6 @@
 #include "verify/depth_bound.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -41,6 +42,25 @@ double second_order_bound(const Cutter& cutter, const CorePoint& at_c, const Sur
   const Vec3& s2 = *b.second;
   const double curvature = hess * L * L + s2.x() * au * au + 2 * s2.y() * au * av + s2.z() * av * av;
   return at_c.depth + gu * au + gv * av + 0.5 * curvature;
+}
+
+double second_order_bound_over_triangle(const Cutter& cutter, const CorePoint& at_c, const Vec3& c,
+                                        const Vec3 (&corners)[3]) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double radius = 0, linear = -kInf;
+  for (const Vec3& v : corners) {
+    radius = std::max(radius, (v - c).norm());
+    linear = std::max(linear, -at_c.gradient.dot(v - c));  // depth = Ri - D: its gradient is -grad D
+  }
+  const double d_min = at_c.distance - radius;
+  if (!(d_min > 0)) return kInf;
+  double hess = 1 / d_min;
+  if (cutter.kind == CutterKind::Torus) {
+    const double rho_min = at_c.rho - radius;
+    if (!(rho_min > 0)) return kInf;
+    hess = std::max(hess, 1 / rho_min);
+  }
+  return at_c.depth + linear + 0.5 * hess * radius * radius;
 }
 
 }  // namespace vcrf::verify

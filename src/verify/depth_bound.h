@@ -52,4 +52,12 @@ struct CorePoint {
 [[nodiscard]] double second_order_bound(const Cutter& cutter, const CorePoint& at_c, const SurfaceJet& jet,
                                         const Vec2& reach_uv, const FaceBounds& b);
 
+/// Second-order bound over a flat triangle with corners `corners` (a mesh's triangle or a piece of
+/// one), from the core at a point c of its plane: along c -> X the depth's second derivative is at most
+/// H |X - c|^2 (the plane has no curvature of its own), and its first-order term is linear, so largest
+/// at a corner: depth <= depth(c) + max_k (-n . (V_k - c)) + H R^2 / 2, R = max_k |V_k - c|, H as above
+/// over the ball of radius R. +infinity where the ball reaches the core or, for a torus, the axis.
+[[nodiscard]] double second_order_bound_over_triangle(const Cutter& cutter, const CorePoint& at_c, const Vec3& c,
+                                                      const Vec3 (&corners)[3]);
+
 }  // namespace vcrf::verify

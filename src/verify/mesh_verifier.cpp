@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "verify/body_check.h"
+#include "verify/depth_bound.h"
 #include "verify/motion.h"
 #include "verify/penetration.h"
 #include "verify/report_building.h"
@@ -54,6 +55,8 @@ constexpr int kRefinedMaxima = 4;             // deepest discrete local maxima r
 constexpr double kFinalStepMm = 1e-9;         // pattern search stops below this step on the triangle
 constexpr int kMaxSearchEvaluations = 20000;  // safety stop of one pattern search
 constexpr int kMaxGridDivisions = 1 << 20;    // per triangle edge; beyond it the spacing grows
+constexpr long long kMaxBoundPieces = 400000;  // pieces bounded per position before it gives up (undecided)
+constexpr int kMaxPieceLevel = 40;             // subdivisions of a triangle (2^-40 of its edges)
 
 // ---------------------------------------------------------------------------------------------- input
 // The option and position rules are those of the Bézier verifier (verifier.cpp), word for word.
@@ -369,6 +372,13 @@ class PositionDepth {
   Vec3 centre_, axis_;
 };
 
+/// A piece of a triangle in the exhaustive search: its corners, its depth bound, its subdivisions.
+struct Piece {
+  Vec3 v[3];
+  double bound;
+  int level;
+};
+
 struct Deepest {
   double depth = -kInf;  // -inf until a triangle in reach is sampled
   Vec3 point{0, 0, 0};
@@ -388,9 +398,10 @@ class BoundedTraversal {
  public:
   using Priority = double;
 
+  /// `discarded` (if given) gets the largest bound of a box left out for its bound.
   BoundedTraversal(const Cutter& cutter, const Vec3& centre, const PositionDepth& tool, const Deepest& deepest,
-                   ConsiderTriangle& consider)
-      : tool_(tool), deepest_(deepest), consider_(consider) {
+                   ConsiderTriangle& consider, double* discarded = nullptr)
+      : tool_(tool), deepest_(deepest), consider_(consider), discarded_(discarded) {
     const double reach = verify::cutter_reach(cutter);
     reach_box_ = CGAL::Bbox_3(centre.x() - reach, centre.y() - reach, centre.z() - reach, centre.x() + reach,
                               centre.y() + reach, centre.z() + reach);
@@ -404,6 +415,7 @@ class BoundedTraversal {
     if (!boxes_overlap(box, reach_box_)) return {false, -kInf};
     const Vec3 lo(box.xmin(), box.ymin(), box.zmin()), hi(box.xmax(), box.ymax(), box.zmax());
     const double bound = tool_.bound_over_box(lo, hi);
+    if (bound <= deepest_.depth && discarded_) *discarded_ = std::max(*discarded_, bound);
     return {bound > deepest_.depth, bound};
   }
 
@@ -421,6 +433,7 @@ class BoundedTraversal {
   const PositionDepth& tool_;
   const Deepest& deepest_;
   ConsiderTriangle& consider_;
+  double* discarded_;
   CGAL::Bbox_3 reach_box_;
 };
 
@@ -436,7 +449,8 @@ class PositionVerifier {
     out.pass = pos.pass;
     out.index = pos.index;
     const Vec3 centre = pos.tip + cutter_.ri * pos.axis;
-    const Deepest deepest = find_deepest_point(centre, pos.axis);
+    Deepest deepest = find_deepest_point(centre, pos.axis);
+    bound_deepest(centre, pos.axis, deepest, out);
     out.max_penetration_mm = deepest.depth;
     out.worst_point = deepest.point;
     const Vec3& hint = deepest.depth > -kInf ? deepest.point : index_.any_mesh_point();
@@ -475,6 +489,77 @@ class PositionVerifier {
     return CGAL::Bbox_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
   }
 
+  /// The exhaustive search (docs/verifier.md, "Exhaustive search", on meshes): the tree is walked
+  /// again, now leaving out only the boxes and triangles whose bound is at most the threshold (the
+  /// deepest found plus the slack; while the deepest is within the tolerance and that would reach past
+  /// it, the tolerance), and every triangle left is cut into four by its edges' midpoints, again and
+  /// again, until each piece's bound (the Lipschitz and tangent-plane bounds of the tree, and the
+  /// second-order one of a flat piece: verify/depth_bound.h) is at most the threshold. Centroids of
+  /// the pieces in reach improve `best`. Records the bound proved and the pieces bounded in `out`.
+  void bound_deepest(const Vec3& centre, const Vec3& axis, Deepest& best, PositionCheck& out) {
+    const double slack = verify::depth_bound_slack(options_);
+    const double tolerance = options_.tolerance_mm;
+    const double reach = verify::cutter_reach(cutter_);
+    const PositionDepth tool(cutter_, centre, axis);
+    const auto threshold = [&] {
+      return best.depth <= tolerance && best.depth + slack > tolerance ? tolerance : best.depth + slack;
+    };
+    Deepest bar{threshold(), best.point};  // what the traversal prunes against
+    double proved = best.depth;            // the largest bound of anything left out
+    long long bounded = 0;
+    const auto bound_piece = [&](const Piece& piece, const Vec3& g) {
+      const Triangle tri{piece.v[0], piece.v[1] - piece.v[0], piece.v[2] - piece.v[0], 0};
+      double bound = tool.bound_over_triangle(tri, g);
+      if (bound > threshold())
+        bound = std::min(bound, verify::second_order_bound_over_triangle(
+                                    cutter_, verify::core_point(cutter_, centre, axis, g), g, piece.v));
+      return bound;
+    };
+    auto consider = [&](int id, const CGAL::Bbox_3& reach_box) {
+      const Triangle tri = triangle_of(mesh_, id);
+      if (!boxes_overlap(bbox_of(tri), reach_box)) return;  // no point within reach: depth < 0 there
+      pieces_.clear();
+      Piece root{{tri.a, tri.a + tri.e1, tri.a + tri.e2}, 0, 0};
+      const Vec3 g = tri.centroid();
+      root.bound = bound_piece(root, g);
+      ++bounded;
+      pieces_.push_back(root);
+      while (!pieces_.empty()) {
+        const Piece piece = pieces_.back();
+        pieces_.pop_back();
+        if (piece.bound <= threshold()) {
+          proved = std::max(proved, piece.bound);
+          continue;
+        }
+        if (bounded >= kMaxBoundPieces || piece.level >= kMaxPieceLevel) {
+          proved = std::max(proved, piece.bound);  // given up: the bound stays as it is
+          continue;
+        }
+        const Vec3 &a = piece.v[0], &b = piece.v[1], &c = piece.v[2];
+        const Vec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+        const Piece children[4] = {{{a, ab, ca}, 0, piece.level + 1},
+                                   {{ab, b, bc}, 0, piece.level + 1},
+                                   {{ca, bc, c}, 0, piece.level + 1},
+                                   {{bc, ca, ab}, 0, piece.level + 1}};
+        for (Piece child : children) {
+          const Vec3 centroid = (child.v[0] + child.v[1] + child.v[2]) / 3;
+          const double depth = tool.depth(centroid);
+          if (depth > best.depth && (centroid - centre).norm() <= reach) best = Deepest{depth, centroid};
+          child.bound = bound_piece(child, centroid);
+          ++bounded;
+          pieces_.push_back(child);
+        }
+      }
+      bar.depth = threshold();
+    };
+    double discarded = -kInf;
+    BoundedTraversal<decltype(consider)> traversal(cutter_, centre, tool, bar, consider, &discarded);
+    index_.traverse_by_priority(centre, traversal);
+    proved = std::max(proved, discarded);
+    out.depth_bound_mm = best.depth > -kInf ? std::max(proved, best.depth) : proved;
+    out.bound_cells = bounded;
+  }
+
   /// Samples the part of `tri` in reach, then refines its deepest local maxima that could still beat
   /// `deepest` (a sample's neighbourhood is at most `cover` deeper than the sample). A search that
   /// finds, from where it stands, that no point of the triangle can beat `deepest` ends the triangle.
@@ -508,6 +593,7 @@ class PositionVerifier {
   const VerifyOptions& options_;
   MeshIndex index_;
   TriangleSamples samples_;  // reused for every triangle
+  std::vector<Piece> pieces_;  // the exhaustive search's stack, reused for every triangle
 };
 
 /// The highest z of any triangle's corner: no point of the mesh is higher.
@@ -528,6 +614,7 @@ VerifyReport verify_toolpath(const Toolpath& path, const TriangleMesh& mesh, con
   VerifyReport report;
   report.grid_u = static_cast<int>(mesh.triangles.size());
   report.grid_v = 0;
+  report.second_order_bound = true;  // every position searched exhaustively (bound_deepest)
   verify::check_toolpath(
       path, cutter, options, highest_vertex_z(mesh),
       [&](const ToolPosition& pos, int i) { return verifier.check(pos, i); },

@@ -158,7 +158,7 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
   if (report.faces > 0 && report.checked > 0 && !report.second_order_bound)
     out << "  bound: not proved (a face without second-derivative bounds, such as a NURBS face with a crease: "
            "the deepest samples refined only)\n";
-  if (report.faces > 0 && report.checked > 0 && report.second_order_bound) {
+  if (report.checked > 0 && report.second_order_bound) {  // parts of faces and meshes
     const double slack = verify::depth_bound_slack(options);
     out << "  bound: exhaustive search (" << (report.second_order_bound ? "second" : "first") << "-order cell bounds, slack "
         << mm(slack) << ", " << with_thousands(report.bound_cells) << " cells): every true depth within "

@@ -1,0 +1,125 @@
+// The mesh verifier's exhaustive search (docs/verifier.md, "Exhaustive search", on meshes) against brute
+// force on nearly conforming cases: a torus lying in a faceted trough whose radius is within a
+// micrometre of its insert's, so that many triangles come within the tolerance's order of the tool.
+// Brute force is the test's own: every triangle sampled on a barycentric grid about 3 um apart, the
+// deepest 32 samples refined by a pattern search in the triangle's plane (clamped to it).
+// Gaps 0 and -0.15 um put the truth 80 nm below and 70 nm above the 1 um tolerance: within the slack,
+// where the search must go on until the verdict is proved.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+#include <vector>
+
+#include "vcrf/triangle_mesh.h"
+#include "vcrf/verifier.h"
+
+namespace vcrf {
+namespace {
+
+const Cutter kTorus{CutterKind::Torus, 6.7, 6.0};
+
+double depth(const Cutter& cutter, const Vec3& c, const Vec3& x) {
+  const Vec3 d = x - c;
+  const double rho = std::hypot(d.x(), d.y());
+  double gap = rho - cutter.ro;
+  if (cutter.kind == CutterKind::Bullnose) gap = std::max(gap, 0.0);
+  return cutter.ri - std::hypot(gap, d.z());
+}
+
+/// The trough of radius r about the line (y, z) = (Ro, 0) for t in [0, 0.7] (angle from the bottom),
+/// x from -3 to 3, as nx by nt quads of two triangles; its vertices lie on the cylinder, its facets
+/// inside it (towards the axis) by up to the sagitta r (1 - cos(dt / 2)).
+TriangleMesh faceted_trough(double r, int nx, int nt) {
+  TriangleMesh m;
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= nt; ++j) {
+      const double x = -3 + 6.0 * i / nx, t = 0.7 * j / nt;
+      m.vertices.emplace_back(x, kTorus.ro + r * std::sin(t), -r * std::cos(t));
+    }
+  const auto at = [&](int i, int j) { return i * (nt + 1) + j; };
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < nt; ++j) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return m;
+}
+
+double brute_force_depth(const TriangleMesh& mesh, const Vec3& c, double step_mm) {
+  std::vector<std::pair<double, std::pair<int, Vec2>>> best;  // depth, (triangle, (s, t))
+  const auto point = [&](int k, const Vec2& st) {
+    const auto& t = mesh.triangles[k];
+    const Vec3& a = mesh.vertices[t[0]];
+    return Vec3(a + st.x() * (mesh.vertices[t[1]] - a) + st.y() * (mesh.vertices[t[2]] - a));
+  };
+  for (int k = 0; k < static_cast<int>(mesh.triangles.size()); ++k) {
+    const auto& t = mesh.triangles[k];
+    const double edge = std::max({(mesh.vertices[t[1]] - mesh.vertices[t[0]]).norm(),
+                                  (mesh.vertices[t[2]] - mesh.vertices[t[0]]).norm(),
+                                  (mesh.vertices[t[2]] - mesh.vertices[t[1]]).norm()});
+    const int n = static_cast<int>(std::ceil(edge / step_mm));
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const Vec2 st(double(i) / n, double(j) / n);
+        const double d = depth(kTorus, c, point(k, st));
+        if (best.size() < 32 || d > best.back().first) {
+          best.push_back({d, {k, st}});
+          std::sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+          if (best.size() > 32) best.pop_back();
+        }
+      }
+  }
+  double deepest = best.front().first;
+  for (auto [d, where] : best) {
+    auto [k, st] = where;
+    double step = 1e-2;
+    while (step > 1e-12) {
+      bool moved = false;
+      static const int dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, -1}, {-1, 1}, {1, 1}, {-1, -1}};
+      for (const auto& e : dir) {
+        Vec2 t = (st + step * Vec2(e[0], e[1])).cwiseMax(0.0);
+        if (t.sum() > 1) t /= t.sum();
+        const double v = depth(kTorus, c, point(k, t));
+        if (v > d) d = v, st = t, moved = true;
+      }
+      if (!moved) step *= 0.5;
+    }
+    deepest = std::max(deepest, d);
+  }
+  return deepest;
+}
+
+class MeshExhaustiveSearch : public ::testing::TestWithParam<double> {};
+
+TEST_P(MeshExhaustiveSearch, MatchesBruteForceOnANearlyConformingFacetedTrough) {
+  const double gap = GetParam();
+  const TriangleMesh mesh = faceted_trough(kTorus.ri + gap, 24, 20);
+  ToolPosition pos;
+  pos.tip = Vec3(0.2, 0, -kTorus.ri);
+  pos.axis = Vec3(0, 0, 1);
+  Toolpath path;
+  path.positions = {pos};
+  VerifyOptions opt;
+  opt.check_motion = false;
+  const VerifyReport report = verify_toolpath(path, mesh, kTorus, opt);
+  const double truth = brute_force_depth(mesh, Vec3(0.2, 0, 0), 0.003);
+  const PositionCheck& c = report.checks.at(0);
+  const double slack = 0.1 * opt.tolerance_mm;
+  std::printf("mesh gap %g: brute force %.9f, exhaustive %.9f (bound %.9f, %lld pieces)\n", gap, truth,
+              c.max_penetration_mm, c.depth_bound_mm, c.bound_cells);
+  EXPECT_TRUE(report.second_order_bound);
+  EXPECT_FALSE(c.undecided);
+  EXPECT_GE(c.max_penetration_mm, truth - slack) << "within the slack of the truth";
+  EXPECT_LE(c.max_penetration_mm, truth + 1e-9) << "never deeper than a point of the mesh";
+  EXPECT_GE(c.depth_bound_mm, truth - 1e-9) << "the bound is proved";
+  EXPECT_LE(c.depth_bound_mm, std::max(c.max_penetration_mm + slack, opt.tolerance_mm) + 1e-12);
+  EXPECT_EQ(c.gouge, truth > opt.tolerance_mm) << "the verdict is the truth's (no case within the slack of it)";
+}
+
+INSTANTIATE_TEST_SUITE_P(FacetedTroughs, MeshExhaustiveSearch, ::testing::Values(2e-3, 0.3e-3, 0.0, -0.15e-3, -0.5e-3, -1.5e-3));
+
+}  // namespace
+}  // namespace vcrf
