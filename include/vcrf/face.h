@@ -44,6 +44,15 @@ class Face {
   /// else to first order with speed_bound() alone.
   [[nodiscard]] virtual std::optional<Vec3> second_derivative_bound() const { return std::nullopt; }
 
+  /// True if S_u or S_v may jump on a parameter line strictly inside the rectangle [lo, hi] (a crease:
+  /// a NURBS knot of multiplicity the degree whose two sides' derivatives differ). The second-order
+  /// bound needs continuous first derivatives: second_derivative_bound() holds on every rectangle
+  /// without a crease, and says nothing across one.
+  [[nodiscard]] virtual bool creased_within(const Vec2& lo, const Vec2& hi) const {
+    (void)lo, (void)hi;
+    return false;
+  }
+
   /// A box that contains the whole face (the control net's box, by the convex hull property).
   [[nodiscard]] virtual Box3 hull_box() const = 0;
 

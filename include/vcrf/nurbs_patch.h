@@ -40,9 +40,10 @@ class NurbsPatch final : public Face {
   [[nodiscard]] Vec3 point(const Vec2& uv) const override;
   [[nodiscard]] SurfaceJet jet(const Vec2& uv) const override;
   [[nodiscard]] Vec2 speed_bound() const override;
-  /// Proved (docs/nurbs.md, "Second-derivative bounds"); none across a crease (an interior knot of
-  /// multiplicity the degree).
+  /// Proved span by span (docs/nurbs.md, "Second-derivative bounds"); nothing across a crease.
   [[nodiscard]] std::optional<Vec3> second_derivative_bound() const override;
+  /// A crease: an interior knot of multiplicity the degree (or more) whose two sides' derivatives differ.
+  [[nodiscard]] bool creased_within(const Vec2& lo, const Vec2& hi) const override;
   [[nodiscard]] Box3 hull_box() const override;
   [[nodiscard]] std::string_view kind() const override { return rational_ ? "nurbs" : "bspline"; }
 
@@ -56,6 +57,7 @@ class NurbsPatch final : public Face {
   std::vector<double> reciprocals_u_, reciprocals_v_;  // per span, the basis triangle's 1 / (knot differences)
   Vec2 speed_bound_;
   std::optional<Vec3> second_derivative_bound_;
+  std::vector<double> creases_u_, creases_v_;  // knots where S_u or S_v may jump
   Box3 hull_box_;
 };
 

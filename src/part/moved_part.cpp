@@ -30,6 +30,9 @@ class MovedFace final : public Face {
     if (!inner) return std::nullopt;
     return Vec3(placement_.scale * *inner);  // a rotation keeps lengths, the scale multiplies them
   }
+  [[nodiscard]] bool creased_within(const Vec2& lo, const Vec2& hi) const override {
+    return face_->creased_within(lo, hi);  // the same parameters
+  }
   [[nodiscard]] Box3 hull_box() const override {
     const Box3 inner = face_->hull_box();
     Box3 box;

@@ -169,7 +169,10 @@ NurbsPatch::NurbsPatch(NurbsData data, const std::string& origin) : data_(std::m
   speed_bound_ = nurbs_speed_bound(bound_net, rational_);
   if (!speed_bound_.allFinite())
     fail("the patch's derivatives are too large to bound (knot spans too short for the size of its control net)");
-  second_derivative_bound_ = nurbs_second_derivative_bound(std::move(bound_net), speed_bound_);
+  NurbsSecondDerivativeBound second = nurbs_second_derivative_bound(std::move(bound_net), speed_bound_);
+  second_derivative_bound_ = second.bound;
+  creases_u_ = std::move(second.creases_u);
+  creases_v_ = std::move(second.creases_v);
 }
 
 Vec2 NurbsPatch::param_lo() const {
@@ -239,6 +242,13 @@ SurfaceJet NurbsPatch::jet(const Vec2& uv) const {
 Vec2 NurbsPatch::speed_bound() const { return speed_bound_; }
 
 std::optional<Vec3> NurbsPatch::second_derivative_bound() const { return second_derivative_bound_; }
+
+bool NurbsPatch::creased_within(const Vec2& lo, const Vec2& hi) const {
+  const auto inside = [](const std::vector<double>& creases, double a, double b) {
+    return std::any_of(creases.begin(), creases.end(), [&](double x) { return a < x && x < b; });
+  };
+  return inside(creases_u_, lo.x(), hi.x()) || inside(creases_v_, lo.y(), hi.y());
+}
 
 Box3 NurbsPatch::hull_box() const { return hull_box_; }
 

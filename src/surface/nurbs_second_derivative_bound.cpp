@@ -16,13 +16,14 @@ constexpr double kRoundingMargin = 1e-9;
 /// derivative computed from two sides), not for a crease.
 constexpr double kJumpTolerance = 1e-12;
 
-/// True if S_u (along_u) or S_v jumps somewhere: an interior knot x of multiplicity above the
+/// The interior knots where S_u (along_u) or S_v jumps: of multiplicity above the
 /// degree d, or of multiplicity d where the two one-sided S_u differ. There the patch passes through
 /// the control points X_{s-1} (s the first index of x in t), and the homogeneous derivative
 /// B-spline (degree d - 1, knots t_1..., x of multiplicity d) has the limits D1_{s-2} from below and
 /// D1_{s-1} from above (D1 as in the bound below); S_u = (A_u - w_u S) / w on each side. (The
 /// homogeneous derivative itself jumps at the tangent joint of two conic arcs; S_u does not.)
-bool creased(const HomogeneousNet& net, bool along_u) {
+std::vector<double> creases(const HomogeneousNet& net, bool along_u) {
+  std::vector<double> out;
   const int d = along_u ? net.degree_u : net.degree_v;
   const int n = along_u ? net.rows : net.cols, across = along_u ? net.cols : net.rows;
   const auto& t = along_u ? net.knots_u : net.knots_v;
@@ -36,7 +37,10 @@ bool creased(const HomogeneousNet& net, bool along_u) {
     int multiplicity = 1;
     while (s + multiplicity < n + d + 1 && t[s + multiplicity] == t[s]) ++multiplicity;
     if (multiplicity < d) continue;
-    if (multiplicity > d) return true;
+    if (multiplicity > d) {
+      out.push_back(t[s]);
+      continue;
+    }
     for (int k = 0; k < across; ++k) {
       // At x the patch passes through X_{s-1}: S = A / w there, and S_u = (A_u - w_u S) / w.
       const V4& on = X(s - 1, k);
@@ -44,10 +48,13 @@ bool creased(const HomogeneousNet& net, bool along_u) {
       const V4 below = D1(s - 2, k), above = D1(s - 1, k);
       const Vec3 su_below = (below.head<3>() - below.w() * point) / on.w();
       const Vec3 su_above = (above.head<3>() - above.w() * point) / on.w();
-      if ((su_above - su_below).norm() > kJumpTolerance * std::max(su_below.norm(), su_above.norm())) return true;
+      if ((su_above - su_below).norm() > kJumpTolerance * std::max(su_below.norm(), su_above.norm())) {
+        out.push_back(t[s]);
+        break;
+      }
     }
   }
-  return false;
+  return out;
 }
 
 }  // namespace
@@ -64,8 +71,10 @@ bool creased(const HomogeneousNet& net, bool along_u) {
 //   Duv_ij = p q (X_{i+1,j+1} - X_{i+1,j} - X_{i,j+1} + X_ij) / ((t_{i+p+1} - t_{i+1}) (s_{j+q+1} - s_{j+1})),
 // a zero denominator multiplying a basis function that vanishes. Only the control points of the
 // window's span (rows ku-p..ku, columns kv-q..kv) act on it.
-std::optional<Vec3> nurbs_second_derivative_bound(HomogeneousNet net, const Vec2& speed) {
-  if (creased(net, true) || creased(net, false)) return std::nullopt;
+NurbsSecondDerivativeBound nurbs_second_derivative_bound(HomogeneousNet net, const Vec2& speed) {
+  NurbsSecondDerivativeBound out;
+  out.creases_u = creases(net, true);
+  out.creases_v = creases(net, false);
   refine_for_bounds(net);
   const int p = net.degree_u, q = net.degree_v;
   const auto& tu = net.knots_u;
@@ -147,8 +156,8 @@ std::optional<Vec3> nurbs_second_derivative_bound(HomogeneousNet net, const Vec2
     }
   }
   const Vec3 bound = Vec3(uu, uv, vv) * (1 + kRoundingMargin);
-  if (!bound.allFinite()) return std::nullopt;
-  return bound;
+  if (bound.allFinite()) out.bound = bound;
+  return out;
 }
 
 }  // namespace vcrf

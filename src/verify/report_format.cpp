@@ -156,8 +156,8 @@ std::string format_verify_report(const VerifyReport& report, const VerifyOptions
     out << mm(report.worst_gouge_mm) << " at " << name_position(report, report.worst_gouge_position) << ", point "
         << verify::describe(report.worst_gouge_point) << on_face(report, report.worst_gouge_face) << "\n";
   if (report.faces > 0 && report.checked > 0 && !report.second_order_bound)
-    out << "  bound: not proved (a face without second-derivative bounds, such as a NURBS face with a crease: "
-           "the deepest samples refined only)\n";
+    out << "  bound: not proved (a face of a kind without second-derivative bounds: the deepest samples refined "
+           "only)\n";
   if (report.checked > 0 && report.second_order_bound) {  // parts of faces and meshes
     const double slack = verify::depth_bound_slack(options);
     out << "  bound: exhaustive search (" << (report.second_order_bound ? "second" : "first") << "-order cell bounds, slack "

@@ -375,9 +375,10 @@ class PositionVerifier {
       const Vec2 range = g.hi - g.lo;
       const Vec2 reach_uv = (cell.hi - cell.c).cwiseMax(cell.c - cell.lo).cwiseProduct(range);
       double bound = verify::first_order_bound(cell.depth, reach_uv, fb);
-      if (bound > threshold() && fb.second) {
+      const Face& face = *part_.faces()[cell.face].surface;
+      if (bound > threshold() && fb.second && !face.creased_within(g.parameter(cell.lo), g.parameter(cell.hi))) {
         const Vec2 uv = g.parameter(cell.c);
-        const SurfaceJet jet = part_.faces()[cell.face].surface->jet(uv);
+        const SurfaceJet jet = face.jet(uv);
         const verify::CorePoint core = verify::core_point(cutter_, centre, axis, jet.p);
         bound = std::min(bound, verify::second_order_bound(cutter_, core, jet, reach_uv, fb));
       }

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include "support/nurbs_shapes.h"
 #include "surface/bspline_basis.h"
@@ -400,7 +402,7 @@ TEST(NurbsPatch, SecondDerivativeBoundHoldsOnRandomPatches) {
       }
 }
 
-TEST(NurbsPatch, SecondDerivativeBoundOfTheCylinderAndNoneAcrossACrease) {
+TEST(NurbsPatch, SecondDerivativeBoundOfTheCylinderAndCreases) {
   const NurbsPatch cylinder(test::half_cylinder(20, 50));
   const std::optional<Vec3> bound = cylinder.second_derivative_bound();
   ASSERT_TRUE(bound.has_value());
@@ -409,12 +411,36 @@ TEST(NurbsPatch, SecondDerivativeBoundOfTheCylinderAndNoneAcrossACrease) {
   EXPECT_LE(bound->x(), 2 * sampled.x());  // measured 1.8
   EXPECT_GE(bound->y(), sampled.y());  // S_uv: the extrusion's is zero, the bound need not be
   EXPECT_LE(bound->z(), 1e-9);         // straight along v: S_vv = 0, and the weights do not vary along v
-  // The cylinder's arcs meet at a double knot, tangent: not a crease. Random control points at a
-  // double knot in degree 2 (or any knot in degree 1) make one: S_u jumps, and a bound span by span
-  // would say nothing across it.
+  // The cylinder's arcs meet at a double knot, tangent: not a crease.
+  EXPECT_FALSE(cylinder.creased_within(cylinder.param_lo(), cylinder.param_hi()));
+  // Random control points at a double knot in degree 2 (or any knot in degree 1) make one: S_u jumps
+  // there, and the bound holds on either side (sampled within each span), not across.
   std::mt19937 rng(5);
-  EXPECT_FALSE(NurbsPatch(random_nurbs(rng, 2, 3, 6, 7, false, 2)).second_derivative_bound().has_value());
-  EXPECT_FALSE(NurbsPatch(random_nurbs(rng, 1, 1, 4, 4, false)).second_derivative_bound().has_value());
+  for (const auto& [p, repeat] : {std::pair{2, 2}, std::pair{1, 1}}) {
+    const NurbsPatch creased(random_nurbs(rng, p, 3, 6, 7, false, repeat));
+    const auto& t = creased.data().knots_u;
+    double knot = 0, last = 0;  // the first and last interior knots that are creases
+    for (int k = p + 1; k < 6; ++k)
+      if (t[k] > t[p] && t[k] < t[6] && std::count(t.begin(), t.end(), t[k]) >= p) {
+        if (knot == 0) knot = t[k];
+        last = t[k];
+      }
+    ASSERT_NE(knot, 0);
+    const Vec2 lo = creased.param_lo(), hi = creased.param_hi();
+    EXPECT_TRUE(creased.creased_within(lo, hi)) << "degree " << p;
+    EXPECT_FALSE(creased.creased_within(lo, Vec2(knot, hi.y()))) << "a crease on the rectangle's edge is not inside it";
+    EXPECT_FALSE(creased.creased_within(Vec2(last, lo.y()), hi));
+    EXPECT_TRUE(creased.creased_within(Vec2(knot - 1e-9, lo.y()), Vec2(knot + 1e-9, hi.y())));
+    const std::optional<Vec3> creased_bound = creased.second_derivative_bound();
+    ASSERT_TRUE(creased_bound.has_value());
+    const double eps = 1e-9 * (hi.x() - lo.x());
+    const auto below = creased.jet(Vec2(knot - eps, 0.5 * (lo.y() + hi.y()))).su;
+    const auto above = creased.jet(Vec2(knot + eps, 0.5 * (lo.y() + hi.y()))).su;
+    EXPECT_GT((above - below).norm(), 1e-3 * above.norm()) << "S_u jumps at the crease";
+    const Vec3 creased_sampled = sampled_second_derivatives(creased, 80);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_GE((*creased_bound)[k], creased_sampled[k]) << "degree " << p << " component " << k;
+  }
 }
 
 TEST(NurbsPatch, HullBoxContainsTheSurface) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "support/analytic_faces.h"
@@ -114,30 +115,43 @@ TEST_P(ExhaustiveSearch, MatchesBruteForceOnANearlyConformingTrough) {
 }
 
 /// The same trough without its ripple as a rational NURBS patch (the face kind CAD files give): the arc
-/// t in [0, 0.7] of radius r about (y, z) = (Ro, 0), one rational quadratic segment (middle weight
-/// cos(0.35), The NURBS Book eq. 7.8), straight along x from -3 to 3.
-NurbsData nurbs_trough(double r) {
-  const double half = 0.35, w = std::cos(half);
+/// t in [0, 0.7] of radius r about (y, z) = (Ro, 0), straight along x from -3 to 3. `split` 0: one
+/// rational quadratic segment (middle weight cos(0.35), The NURBS Book eq. 7.8); else two arcs of
+/// 0.35 each joined at the double knot `split`, whose parameter speeds differ unless split = 0.5: the
+/// surface is smooth, but S_v jumps there (a crease of the parametrisation, as CAD files have).
+NurbsData nurbs_trough(double r, double split = 0) {
   const Vec2 axis(kTorus.ro, 0);
-  const Vec2 yz[3] = {axis + r * Vec2(0, -1), axis + r / w * Vec2(std::sin(half), -std::cos(half)),
-                      axis + r * Vec2(std::sin(2 * half), -std::cos(2 * half))};
+  const auto on = [&](double t, double scale) { return Vec2(axis + scale * r * Vec2(std::sin(t), -std::cos(t))); };
+  std::vector<Vec2> yz;
+  std::vector<double> w;
   NurbsData d;
   d.degree_u = 1, d.degree_v = 2;
   d.knots_u = {0, 0, 1, 1};
-  d.knots_v = {0, 0, 0, 1, 1, 1};
+  if (split == 0) {
+    yz = {on(0, 1), on(0.35, 1 / std::cos(0.35)), on(0.7, 1)};
+    w = {1, std::cos(0.35), 1};
+    d.knots_v = {0, 0, 0, 1, 1, 1};
+  } else {
+    const double c = std::cos(0.175);
+    yz = {on(0, 1), on(0.175, 1 / c), on(0.35, 1), on(0.525, 1 / c), on(0.7, 1)};
+    w = {1, c, 1, c, 1};
+    d.knots_v = {0, 0, 0, split, split, 1, 1, 1};
+  }
   for (double x : {-3.0, 3.0}) {
-    d.control_points.push_back({Vec3(x, yz[0].x(), yz[0].y()), Vec3(x, yz[1].x(), yz[1].y()), Vec3(x, yz[2].x(), yz[2].y())});
-    d.weights.push_back({1, w, 1});
+    d.control_points.emplace_back();
+    for (const Vec2& p : yz) d.control_points.back().push_back(Vec3(x, p.x(), p.y()));
+    d.weights.push_back(w);
   }
   return d;
 }
 
-class ExhaustiveSearchOnNurbs : public ::testing::TestWithParam<double> {};
+class ExhaustiveSearchOnNurbs : public ::testing::TestWithParam<std::pair<double, double>> {};
 
 TEST_P(ExhaustiveSearchOnNurbs, MatchesBruteForceOnANearlyConformingRationalTrough) {
-  const double gap = GetParam();
-  const auto face = std::make_shared<NurbsPatch>(nurbs_trough(kTorus.ri + gap));
+  const auto [gap, split] = GetParam();
+  const auto face = std::make_shared<NurbsPatch>(nurbs_trough(kTorus.ri + gap, split));
   ASSERT_TRUE(face->second_derivative_bound().has_value());
+  EXPECT_EQ(face->creased_within(face->param_lo(), face->param_hi()), split != 0 && split != 0.5);
   const Part part = test::part_of_face(face, "nurbs trough");
   ToolPosition pos;
   pos.tip = Vec3(0.2, 0, -kTorus.ri);
@@ -150,7 +164,7 @@ TEST_P(ExhaustiveSearchOnNurbs, MatchesBruteForceOnANearlyConformingRationalTrou
   const double truth = brute_force_depth(*face, kTorus, Vec3(0.2, 0, 0), 0.004);
   const PositionCheck& c = report.checks.at(0);
   const double slack = 0.1 * opt.tolerance_mm;
-  std::printf("nurbs gap %g: brute force %.9f, exhaustive %.9f (bound %.9f, %lld cells)\n", gap, truth,
+  std::printf("nurbs gap %g split %g: brute force %.9f, exhaustive %.9f (bound %.9f, %lld cells)\n", gap, split, truth,
               c.max_penetration_mm, c.depth_bound_mm, c.bound_cells);
   EXPECT_NEAR(truth, -gap, 1e-9) << "the exact trough: the depth is minus the gap along the whole arc";
   EXPECT_TRUE(report.second_order_bound);
@@ -162,7 +176,12 @@ TEST_P(ExhaustiveSearchOnNurbs, MatchesBruteForceOnANearlyConformingRationalTrou
   EXPECT_EQ(c.gouge, truth > opt.tolerance_mm);
 }
 
-INSTANTIATE_TEST_SUITE_P(RationalTroughs, ExhaustiveSearchOnNurbs, ::testing::Values(1e-3, -0.5e-3, -0.95e-3, -1.05e-3, -2e-3));
+INSTANTIATE_TEST_SUITE_P(RationalTroughs, ExhaustiveSearchOnNurbs,
+                         ::testing::Values(std::pair{1e-3, 0.0}, std::pair{-0.5e-3, 0.0}, std::pair{-0.95e-3, 0.0},
+                                           std::pair{-1.05e-3, 0.0}, std::pair{-2e-3, 0.0},
+                                           // two arcs, tangent, at a crease of the parameters
+                                           std::pair{1e-3, 0.3}, std::pair{-0.95e-3, 0.3},
+                                           std::pair{-1.05e-3, 0.7}, std::pair{-0.5e-3, 0.5}));
 
 INSTANTIATE_TEST_SUITE_P(Troughs, ExhaustiveSearch,
                          ::testing::Values(Case{1e-3, 1.9e-3, 0.0}, Case{0.0, 1e-3, 0.37}, Case{-0.5e-3, 0.0, 0.0},
