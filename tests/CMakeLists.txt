@@ -27,6 +27,7 @@ add_executable(vcrf_tests
   planner/final_check_test.cpp
   verify/exhaustive_search_test.cpp
   verify/mesh_exhaustive_search_test.cpp
+  verify/depth_bound_test.cpp
   planner/orientation_policy_test.cpp
   motion/segment_refinement_test.cpp
   io/toolpath_io_test.cpp

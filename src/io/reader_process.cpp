@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -100,15 +101,16 @@ int wait_for(pid_t pid) {
   }
 }
 
-/// Waits until `fd` can be read or `deadline` passes; false once it has passed.
+/// Waits until `fd` can be read or `deadline` passes; false once it has passed with nothing to read
+/// (after the deadline, what is already in the pipe is still read: an answer sent in time is taken).
 bool readable_before(int fd, std::chrono::steady_clock::time_point deadline) {
   for (;;) {
     const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) return false;
     pollfd p{fd, POLLIN, 0};
-    const int n = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1 << 30)));
+    const int n = ::poll(&p, 1, static_cast<int>(std::clamp<long long>(left.count(), 0, 1 << 30)));
     if (n > 0) return true;  // data, end of file or an error: read() says which
     if (n < 0 && errno != EINTR) return true;
+    if (n == 0 && left.count() <= 0) return false;
   }
 }
 

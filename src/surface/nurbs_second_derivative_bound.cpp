@@ -16,12 +16,12 @@ constexpr double kRoundingMargin = 1e-9;
 /// derivative computed from two sides), not for a crease.
 constexpr double kJumpTolerance = 1e-12;
 
-/// The interior knots where S_u (along_u) or S_v jumps: of multiplicity above the
-/// degree d, or of multiplicity d where the two one-sided S_u differ. There the patch passes through
-/// the control points X_{s-1} (s the first index of x in t), and the homogeneous derivative
-/// B-spline (degree d - 1, knots t_1..., x of multiplicity d) has the limits D1_{s-2} from below and
-/// D1_{s-1} from above (D1 as in the bound below); S_u = (A_u - w_u S) / w on each side. (The
-/// homogeneous derivative itself jumps at the tangent joint of two conic arcs; S_u does not.)
+/// The interior knots where S_u (along_u) or S_v may jump: of multiplicity above the degree d (which
+/// NurbsPatch refuses; kept for any other caller), or of multiplicity d where the one-sided S_u may
+/// differ. There the patch passes through the control points X_{s-1} (s the first index of x in t),
+/// and the homogeneous derivative B-spline (degree d - 1, knots t_1..., x of multiplicity d) has the
+/// limits D1_{s-2} from below and D1_{s-1} from above (D1 as in the bound below). (The homogeneous
+/// derivative itself jumps at the tangent joint of two conic arcs; S_u does not.)
 std::vector<double> creases(const HomogeneousNet& net, bool along_u) {
   std::vector<double> out;
   const int d = along_u ? net.degree_u : net.degree_v;
@@ -41,14 +41,17 @@ std::vector<double> creases(const HomogeneousNet& net, bool along_u) {
       out.push_back(t[s]);
       continue;
     }
+    // Along the knot line the patch is S = A / w with A, w the B-splines (in the other parameter) of
+    // the points X_{s-1,k}, and the homogeneous derivative jumps by J(v) = sum_k N_k(v) J_k, J_k =
+    // D1_{s-1,k} - D1_{s-2,k}; S_u = (A_u - w_u S) / w jumps by (J.head - J.w S) / w. It is zero for
+    // every v if J_k = mu X_{s-1,k} with one mu for all k (then J = mu (A, w)); a mu per row alone is
+    // not enough (each row smooth, the patch between them not). Anything else is taken for a crease.
+    const V4& first = X(s - 1, 0);
+    const double mu = (D1(s - 1, 0) - D1(s - 2, 0)).w() / first.w();
     for (int k = 0; k < across; ++k) {
-      // At x the patch passes through X_{s-1}: S = A / w there, and S_u = (A_u - w_u S) / w.
-      const V4& on = X(s - 1, k);
-      const Vec3 point = on.head<3>() / on.w();
       const V4 below = D1(s - 2, k), above = D1(s - 1, k);
-      const Vec3 su_below = (below.head<3>() - below.w() * point) / on.w();
-      const Vec3 su_above = (above.head<3>() - above.w() * point) / on.w();
-      if ((su_above - su_below).norm() > kJumpTolerance * std::max(su_below.norm(), su_above.norm())) {
+      const V4 off = (above - below) - mu * X(s - 1, k);
+      if (off.norm() > kJumpTolerance * std::max(below.norm(), above.norm())) {
         out.push_back(t[s]);
         break;
       }

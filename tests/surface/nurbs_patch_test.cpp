@@ -443,6 +443,38 @@ TEST(NurbsPatch, SecondDerivativeBoundOfTheCylinderAndCreases) {
   }
 }
 
+TEST(NurbsPatch, RationalRowsEachSmoothAtADoubleKnotCanStillMakeACrease) {
+  // A review's counterexample: along u one row is the exact half circle (two tangent quarter arcs at
+  // the double knot 1/2), the other a straight line through the same knot; each row alone has a
+  // continuous S_u, but the weights differ between the rows, so the patch between them does not.
+  const double c = std::sqrt(0.5);
+  NurbsData d;
+  d.degree_u = 2, d.degree_v = 1;
+  d.knots_u = {0, 0, 0, 0.5, 0.5, 1, 1, 1};
+  d.knots_v = {0, 0, 1, 1};
+  const Vec3 circle[5] = {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}, {-1, 0, 0}};
+  const double circle_w[5] = {1, c, 1, c, 1};
+  const Vec3 line[5] = {{1, 0, 1}, {0.5, 0, 1}, {0, 0, 1}, {-0.5, 0, 1}, {-1, 0, 1}};
+  for (int i = 0; i < 5; ++i) {
+    d.control_points.push_back({circle[i], line[i]});
+    d.weights.push_back({circle_w[i], 1});
+  }
+  const NurbsPatch patch(d);
+  const Vec3 below = patch.jet(Vec2(0.5 - 1e-9, 0.5)).su, above = patch.jet(Vec2(0.5 + 1e-9, 0.5)).su;
+  ASSERT_GT((above - below).norm(), 0.1) << "S_u jumps mid-way between the rows";
+  EXPECT_TRUE(patch.creased_within(patch.param_lo(), patch.param_hi()));
+  // Each row alone (the extrusion of either) is smooth there.
+  for (int row = 0; row < 2; ++row) {
+    NurbsData e = d;
+    for (int i = 0; i < 5; ++i) {
+      e.control_points[i] = {d.control_points[i][row], d.control_points[i][row] + Vec3(0, 0, 2)};
+      e.weights[i] = {d.weights[i][row], d.weights[i][row]};
+    }
+    const NurbsPatch extrusion(e);
+    EXPECT_FALSE(extrusion.creased_within(extrusion.param_lo(), extrusion.param_hi())) << "row " << row;
+  }
+}
+
 TEST(NurbsPatch, HullBoxContainsTheSurface) {
   std::mt19937 rng(4);
   const NurbsPatch patch(random_nurbs(rng, 3, 3, 6, 6, true));

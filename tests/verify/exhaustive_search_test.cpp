@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/analytic_faces.h"
+#include "vcrf/bezier_patch.h"
 #include "vcrf/nurbs_patch.h"
 #include "vcrf/verifier.h"
 
@@ -174,6 +175,27 @@ TEST_P(ExhaustiveSearchOnNurbs, MatchesBruteForceOnANearlyConformingRationalTrou
   EXPECT_GE(c.depth_bound_mm, truth - 1e-9);
   EXPECT_LE(c.depth_bound_mm, c.max_penetration_mm + slack + 1e-12);
   EXPECT_EQ(c.gouge, truth > opt.tolerance_mm);
+}
+
+TEST(ExhaustiveSearchReach, APositionWithTheFaceInItsReachCubeButNotInReachIsSettledAtOnce) {
+  // A small flat square at z = 0, 1.7 to 2.5 mm off the tool's axis in x and y, the centre 12.5 mm
+  // above it: every point at least 12.729 mm from the centre, just beyond Ro + Ri = 12.7 (so within
+  // the samples' margin about the reach ball).
+  const auto face = std::make_shared<BezierPatch>(std::vector<std::vector<Vec3>>{
+      {Vec3(1.7, 1.7, 0), Vec3(1.7, 2.5, 0)}, {Vec3(2.5, 1.7, 0), Vec3(2.5, 2.5, 0)}});
+  const Part part = test::part_of_face(face, "square");
+  ToolPosition pos;
+  pos.tip = Vec3(0, 0, 12.5 - kTorus.ri);
+  pos.axis = Vec3(0, 0, 1);
+  Toolpath path;
+  path.positions = {pos};
+  VerifyOptions opt;
+  opt.check_motion = false;
+  const VerifyReport report = verify_toolpath(path, part, kTorus, opt);
+  const PositionCheck& c = report.checks.at(0);
+  EXPECT_FALSE(c.undecided);
+  EXPECT_FALSE(c.gouge);
+  EXPECT_LT(c.bound_cells, 1000) << "cells beyond reach must not be split until the budget runs out";
 }
 
 INSTANTIATE_TEST_SUITE_P(RationalTroughs, ExhaustiveSearchOnNurbs,

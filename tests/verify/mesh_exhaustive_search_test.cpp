@@ -119,6 +119,28 @@ TEST_P(MeshExhaustiveSearch, MatchesBruteForceOnANearlyConformingFacetedTrough) 
   EXPECT_EQ(c.gouge, truth > opt.tolerance_mm) << "the verdict is the truth's (no case within the slack of it)";
 }
 
+TEST(MeshExhaustiveSearchReach, APositionWithTheMeshInItsReachCubeButNotInReachIsSettledAtOnce) {
+  // A small square at z = 0, 1.7 to 2.5 mm off the tool's axis in x and y, the centre 12.5 mm above
+  // it: inside the cube of half-side Ro + Ri = 12.7 about the centre, but every point at least
+  // 12.729 mm from it.
+  TriangleMesh m;
+  m.vertices = {Vec3(1.7, 1.7, 0), Vec3(2.5, 1.7, 0), Vec3(2.5, 2.5, 0), Vec3(1.7, 2.5, 0)};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  ToolPosition pos;
+  pos.tip = Vec3(0, 0, 12.5 - kTorus.ri);
+  pos.axis = Vec3(0, 0, 1);
+  Toolpath path;
+  path.positions = {pos};
+  VerifyOptions opt;
+  opt.check_motion = false;
+  const VerifyReport report = verify_toolpath(path, m, kTorus, opt);
+  const PositionCheck& c = report.checks.at(0);
+  EXPECT_FALSE(c.undecided);
+  EXPECT_FALSE(c.gouge);
+  EXPECT_LT(c.bound_cells, 1000) << "pieces beyond reach must not be split until the budget runs out";
+  EXPECT_LE(c.depth_bound_mm, 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(FacetedTroughs, MeshExhaustiveSearch, ::testing::Values(2e-3, 0.3e-3, 0.0, -0.15e-3, -0.5e-3, -1.5e-3));
 
 }  // namespace
