@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/analytic_faces.h"
+#include "support/single_position.h"
 #include "vcrf/bezier_patch.h"
 #include "vcrf/nurbs_patch.h"
 #include "vcrf/verifier.h"
@@ -22,15 +23,6 @@ namespace vcrf {
 namespace {
 
 const Cutter kTorus{CutterKind::Torus, 6.7, 6.0};
-
-/// Depth of x inside the torus about centre c, axis z (the test's own closed form).
-double depth(const Cutter& cutter, const Vec3& c, const Vec3& x) {
-  const Vec3 d = x - c;
-  const double rho = std::hypot(d.x(), d.y());
-  double gap = rho - cutter.ro;
-  if (cutter.kind == CutterKind::Bullnose) gap = std::max(gap, 0.0);
-  return cutter.ri - std::hypot(gap, d.z());
-}
 
 /// The deepest point of the face: a dense grid (about `step_mm` apart), then a pattern search from its
 /// 32 deepest points, each with its own step halving to 1e-12 in the parameters.
@@ -42,7 +34,7 @@ double brute_force_depth(const Face& face, const Cutter& cutter, const Vec3& c, 
   for (int i = 0; i <= nu; ++i)
     for (int j = 0; j <= nv; ++j) {
       const Vec2 uv = lo + (hi - lo).cwiseProduct(Vec2(double(i) / nu, double(j) / nv));
-      const double d = depth(cutter, c, face.point(uv));
+      const double d = test::vertical_depth(cutter, c, face.point(uv));
       if (best.size() < 32 || d > best.back().first) {
         best.emplace_back(d, uv);
         std::sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -58,7 +50,7 @@ double brute_force_depth(const Face& face, const Cutter& cutter, const Vec3& c, 
       for (int k = 0; k < 8; ++k) {
         static const int dir[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
         const Vec2 t = (uv + Vec2(dir[k][0] * step.x(), dir[k][1] * step.y())).cwiseMax(lo).cwiseMin(hi);
-        const double v = depth(cutter, c, face.point(t));
+        const double v = test::vertical_depth(cutter, c, face.point(t));
         if (v > d) d = v, uv = t, moved = true;
       }
       if (!moved) step *= 0.5;
@@ -86,13 +78,8 @@ TEST_P(ExhaustiveSearch, MatchesBruteForceOnANearlyConformingTrough) {
   const auto face = std::make_shared<test::RippledTrough>(-3 + k.phase, 3 + k.phase, 0.0, 0.7, Vec2(kTorus.ro, 0),
                                                           kTorus.ri + k.gap_mm, k.ripple_mm, wx, wt);
   const Part part = test::part_of_face(face, "trough");
-  ToolPosition pos;
-  pos.tip = Vec3(k.phase, 0, -kTorus.ri);
-  pos.axis = Vec3(0, 0, 1);
-  Toolpath path;
-  path.positions = {pos};
-  VerifyOptions opt;
-  opt.check_motion = false;
+  const Toolpath path = test::single_vertical_position(Vec3(k.phase, 0, -kTorus.ri));
+  const VerifyOptions opt = test::positions_only();
   const VerifyReport exhaustive = verify_toolpath(path, part, kTorus, opt);
   VerifyOptions heuristic = opt;
   heuristic.depth_bound_slack_mm = 1e9;  // every cell discarded at once: the four refined maxima alone
@@ -154,13 +141,8 @@ TEST_P(ExhaustiveSearchOnNurbs, MatchesBruteForceOnANearlyConformingRationalTrou
   ASSERT_TRUE(face->second_derivative_bound().has_value());
   EXPECT_EQ(face->creased_within(face->param_lo(), face->param_hi()), split != 0 && split != 0.5);
   const Part part = test::part_of_face(face, "nurbs trough");
-  ToolPosition pos;
-  pos.tip = Vec3(0.2, 0, -kTorus.ri);
-  pos.axis = Vec3(0, 0, 1);
-  Toolpath path;
-  path.positions = {pos};
-  VerifyOptions opt;
-  opt.check_motion = false;
+  const Toolpath path = test::single_vertical_position(Vec3(0.2, 0, -kTorus.ri));
+  const VerifyOptions opt = test::positions_only();
   const VerifyReport report = verify_toolpath(path, part, kTorus, opt);
   const double truth = brute_force_depth(*face, kTorus, Vec3(0.2, 0, 0), 0.004);
   const PositionCheck& c = report.checks.at(0);
@@ -184,13 +166,8 @@ TEST(ExhaustiveSearchReach, APositionWithTheFaceInItsReachCubeButNotInReachIsSet
   const auto face = std::make_shared<BezierPatch>(std::vector<std::vector<Vec3>>{
       {Vec3(1.7, 1.7, 0), Vec3(1.7, 2.5, 0)}, {Vec3(2.5, 1.7, 0), Vec3(2.5, 2.5, 0)}});
   const Part part = test::part_of_face(face, "square");
-  ToolPosition pos;
-  pos.tip = Vec3(0, 0, 12.5 - kTorus.ri);
-  pos.axis = Vec3(0, 0, 1);
-  Toolpath path;
-  path.positions = {pos};
-  VerifyOptions opt;
-  opt.check_motion = false;
+  const Toolpath path = test::single_vertical_position(Vec3(0, 0, 12.5 - kTorus.ri));
+  const VerifyOptions opt = test::positions_only();
   const VerifyReport report = verify_toolpath(path, part, kTorus, opt);
   const PositionCheck& c = report.checks.at(0);
   EXPECT_FALSE(c.undecided);

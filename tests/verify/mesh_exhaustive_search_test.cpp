@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/single_position.h"
 #include "vcrf/triangle_mesh.h"
 #include "vcrf/verifier.h"
 
@@ -20,14 +21,6 @@ namespace vcrf {
 namespace {
 
 const Cutter kTorus{CutterKind::Torus, 6.7, 6.0};
-
-double depth(const Cutter& cutter, const Vec3& c, const Vec3& x) {
-  const Vec3 d = x - c;
-  const double rho = std::hypot(d.x(), d.y());
-  double gap = rho - cutter.ro;
-  if (cutter.kind == CutterKind::Bullnose) gap = std::max(gap, 0.0);
-  return cutter.ri - std::hypot(gap, d.z());
-}
 
 /// The trough of radius r about the line (y, z) = (Ro, 0) for t in [0, 0.7] (angle from the bottom),
 /// x from -3 to 3, as nx by nt quads of two triangles; its vertices lie on the cylinder, its facets
@@ -64,7 +57,7 @@ double brute_force_depth(const TriangleMesh& mesh, const Vec3& c, double step_mm
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) {
         const Vec2 st(double(i) / n, double(j) / n);
-        const double d = depth(kTorus, c, point(k, st));
+        const double d = test::vertical_depth(kTorus, c, point(k, st));
         if (best.size() < 32 || d > best.back().first) {
           best.push_back({d, {k, st}});
           std::sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -82,7 +75,7 @@ double brute_force_depth(const TriangleMesh& mesh, const Vec3& c, double step_mm
       for (const auto& e : dir) {
         Vec2 t = (st + step * Vec2(e[0], e[1])).cwiseMax(0.0);
         if (t.sum() > 1) t /= t.sum();
-        const double v = depth(kTorus, c, point(k, t));
+        const double v = test::vertical_depth(kTorus, c, point(k, t));
         if (v > d) d = v, st = t, moved = true;
       }
       if (!moved) step *= 0.5;
@@ -97,13 +90,8 @@ class MeshExhaustiveSearch : public ::testing::TestWithParam<double> {};
 TEST_P(MeshExhaustiveSearch, MatchesBruteForceOnANearlyConformingFacetedTrough) {
   const double gap = GetParam();
   const TriangleMesh mesh = faceted_trough(kTorus.ri + gap, 24, 20);
-  ToolPosition pos;
-  pos.tip = Vec3(0.2, 0, -kTorus.ri);
-  pos.axis = Vec3(0, 0, 1);
-  Toolpath path;
-  path.positions = {pos};
-  VerifyOptions opt;
-  opt.check_motion = false;
+  const Toolpath path = test::single_vertical_position(Vec3(0.2, 0, -kTorus.ri));
+  const VerifyOptions opt = test::positions_only();
   const VerifyReport report = verify_toolpath(path, mesh, kTorus, opt);
   const double truth = brute_force_depth(mesh, Vec3(0.2, 0, 0), 0.003);
   const PositionCheck& c = report.checks.at(0);
@@ -126,13 +114,8 @@ TEST(MeshExhaustiveSearchReach, APositionWithTheMeshInItsReachCubeButNotInReachI
   TriangleMesh m;
   m.vertices = {Vec3(1.7, 1.7, 0), Vec3(2.5, 1.7, 0), Vec3(2.5, 2.5, 0), Vec3(1.7, 2.5, 0)};
   m.triangles = {{0, 1, 2}, {0, 2, 3}};
-  ToolPosition pos;
-  pos.tip = Vec3(0, 0, 12.5 - kTorus.ri);
-  pos.axis = Vec3(0, 0, 1);
-  Toolpath path;
-  path.positions = {pos};
-  VerifyOptions opt;
-  opt.check_motion = false;
+  const Toolpath path = test::single_vertical_position(Vec3(0, 0, 12.5 - kTorus.ri));
+  const VerifyOptions opt = test::positions_only();
   const VerifyReport report = verify_toolpath(path, m, kTorus, opt);
   const PositionCheck& c = report.checks.at(0);
   EXPECT_FALSE(c.undecided);
