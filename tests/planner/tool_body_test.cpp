@@ -54,6 +54,16 @@ TriangleMesh wall_beside_plane() {
   return m;
 }
 
+/// A pocket 32 x 32 mm and 30 mm deep (floor z = 0 at |x|, |y| <= 16, the rim at z = 30 out to 40 mm).
+TriangleMesh deep_pocket() {
+  TriangleMesh m = test::grid_mesh([](double, double) { return 0.0; }, -40, 40, -40, 40, 16);
+  add_box(m, -40, -16, -40, 40, 30);
+  add_box(m, 16, 40, -40, 40, 30);
+  add_box(m, -16, 16, -40, -16, 30);
+  add_box(m, -16, 16, 16, 40, 30);
+  return m;
+}
+
 ToolPosition vertical_cut_at(const Vec3& tip) {
   ToolPosition p;
   p.kind = PositionKind::Cut;
@@ -206,6 +216,69 @@ TEST(ToolBody, HolderWiderThanTheTorusMeetsATallWallBesideThePass) {
   ASSERT_EQ(report.body_collisions.size(), 1u);
   EXPECT_EQ(report.body_collisions[0].cylinder, "holder");
   EXPECT_GE(report.body_collisions[0].point.x(), 20 - 1e-9);
+}
+
+TEST(ToolBody, AThinRibIsCaughtByTheRingUnlessItIsShorterThanTheOpenCentre) {
+  // A rib 0.4 mm thick and 20 mm high along y: narrower than the open centre (radius 0.7 mm), but
+  // 40 mm long, so it also passes under the ring, which rests on its top: a cut, the body clear.
+  TriangleMesh long_rib = test::grid_mesh([](double, double) { return 0.0; }, -30, 30, -30, 30, 12);
+  add_box(long_rib, -0.2, 0.2, -20, 20, 20);
+  const MeshSurface on_long(long_rib, 0.2);
+  const ToolPosition over_long = Planner(on_long, kCutter).plan_position(Vec2(0, 0)).position;
+  EXPECT_NE(over_long.status, ContactStatus::BodyCollision);
+  EXPECT_NEAR(over_long.tip.z(), 20, 1e-3) << "the ring's bottom rests on the rib's top";
+  Toolpath path;
+  path.positions = {over_long};
+  const VerifyReport long_report = verify_toolpath(path, long_rib, kCutter, positions_only());
+  EXPECT_TRUE(long_report.body_collisions.empty());
+  EXPECT_EQ(long_report.gouging, 0) << format_verify_report(long_report, positions_only());
+  // 0.8 mm long (half-diagonal 0.45 mm) it fits the open centre whole: the torus drops to the plane
+  // with the rib inside the body; the planner refuses the pose, the verifier names the body.
+  TriangleMesh short_rib = test::grid_mesh([](double, double) { return 0.0; }, -30, 30, -30, 30, 12);
+  add_box(short_rib, -0.2, 0.2, -0.4, 0.4, 20);
+  const MeshSurface on_short(short_rib, 0.2);
+  const ToolPosition over_short = Planner(on_short, kCutter).plan_position(Vec2(0, 0)).position;
+  EXPECT_EQ(over_short.status, ContactStatus::BodyCollision);
+  path.positions = {vertical_cut_at(Vec3(0, 0, 0))};
+  const VerifyReport short_report = verify_toolpath(path, short_rib, kCutter, positions_only());
+  ASSERT_EQ(short_report.body_collisions.size(), 1u);
+  EXPECT_EQ(short_report.body_collisions[0].cylinder, "body");
+  EXPECT_FALSE(short_report.passed);
+}
+
+TEST(ToolBody, AHolderMeetsADeepPocketsRimUnlessALongShankLiftsItAbove) {
+  const TriangleMesh mesh = deep_pocket();
+  const MeshSurface surface(mesh, 0.4);
+  // At the floor's centre the torus (reach 12.7 mm) and the body (radius 6.7) clear the walls 16 mm
+  // away; a holder of radius 25 from 16 mm above the tip reaches over the rim (30 mm high).
+  ToolBody short_body;
+  short_body.body_length_mm = 10;
+  short_body.holder = CylinderSection{50, 60};
+  ToolBody long_shank = short_body;
+  long_shank.shank = CylinderSection{10, 40};  // radius 5 from 16 to 56 mm: the holder from 56 mm
+  PlanOptions with_holder, with_shank;
+  with_holder.body = short_body;
+  with_shank.body = long_shank;
+  const ToolPosition bare = Planner(surface, kCutter).plan_position(Vec2(0, 0)).position;
+  EXPECT_NE(bare.status, ContactStatus::BodyCollision);
+  EXPECT_NEAR(bare.tip.z(), 0, 1e-6) << "on the floor";
+  EXPECT_EQ(Planner(surface, kCutter, with_holder).plan_position(Vec2(0, 0)).position.status,
+            ContactStatus::BodyCollision);
+  EXPECT_NE(Planner(surface, kCutter, with_shank).plan_position(Vec2(0, 0)).position.status,
+            ContactStatus::BodyCollision);
+  Toolpath path;
+  path.positions = {vertical_cut_at(Vec3(0, 0, 0))};
+  VerifyOptions vo = positions_only(short_body);
+  vo.sample_spacing_mm = 0.4;
+  const VerifyReport caught = verify_toolpath(path, mesh, kCutter, vo);
+  ASSERT_FALSE(caught.body_collisions.empty());
+  EXPECT_EQ(caught.body_collisions[0].cylinder, "holder");
+  EXPECT_GE(std::abs(caught.body_collisions[0].point.x()) + std::abs(caught.body_collisions[0].point.y()), 16 - 1e-9)
+      << "on the rim or the walls' tops";
+  vo.body = long_shank;
+  const VerifyReport clear = verify_toolpath(path, mesh, kCutter, vo);
+  EXPECT_TRUE(clear.body_collisions.empty()) << format_verify_report(clear, vo);
+  EXPECT_TRUE(clear.passed) << format_verify_report(clear, vo);
 }
 
 TEST(ToolBody, MotionSkipsTheStationsOverThePinAndItsLinksClearTheHolder) {
