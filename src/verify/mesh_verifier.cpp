@@ -495,18 +495,26 @@ class PositionVerifier {
   /// it, the tolerance), and every triangle left is cut into four by its edges' midpoints, again and
   /// again, until each piece's bound (the Lipschitz and tangent-plane bounds of the tree, and the
   /// second-order one of a flat piece: verify/depth_bound.h) is at most the threshold. Centroids of
-  /// the pieces in reach improve `best`. Records the bound proved (of every point of the triangles
-  /// that meet the reach cube, so of every point within reach) and the pieces bounded in `out`.
+  /// the pieces in reach improve `best`. Records the bound proved (of every point within reach) and
+  /// the pieces bounded in `out`.
   void bound_deepest(const Vec3& centre, const Vec3& axis, Deepest& best, PositionCheck& out) {
     const double slack = verify::depth_bound_slack(options_);
     const double tolerance = options_.tolerance_mm;
     const double reach = verify::cutter_reach(cutter_);
     const PositionDepth tool(cutter_, centre, axis);
-    // The deepest point evaluated, within reach or not: the threshold is taken from it, so that a position
-    // with nothing (or little) in reach is still settled at once. Points beyond reach are shallower
-    // than 0 and never count as the position's deepest.
+    // The threshold comes from the deepest point within reach; while there is none, from the deepest
+    // evaluated at all (shallower than 0: beyond reach), so that a position with nothing in reach is
+    // settled at once. Pieces wholly beyond reach are left out (their points are not the position's).
     double top = best.depth;
-    const auto threshold = [&] { return top <= tolerance && top + slack > tolerance ? tolerance : top + slack; };
+    const auto threshold = [&] {
+      const double level = best.depth > -kInf ? best.depth : top;
+      return level <= tolerance && level + slack > tolerance ? tolerance : level + slack;
+    };
+    const auto beyond_reach = [&](const Piece& piece, const Vec3& g) {
+      double radius = 0;
+      for (const Vec3& v : piece.v) radius = std::max(radius, (v - g).norm());
+      return (g - centre).norm() - radius > reach;
+    };
     Deepest bar{threshold(), best.point};  // what the traversal prunes against
     double proved = best.depth;            // the largest bound of anything left out
     long long bounded = 0;
@@ -524,6 +532,7 @@ class PositionVerifier {
       pieces_.clear();
       Piece root{{tri.a, tri.a + tri.e1, tri.a + tri.e2}, 0, 0};
       const Vec3 g = tri.centroid();
+      if (beyond_reach(root, g)) return;
       top = std::max(top, tool.depth(g));
       root.bound = bound_piece(root, g);
       ++bounded;
@@ -547,6 +556,7 @@ class PositionVerifier {
                                    {{bc, ca, ab}, 0, piece.level + 1}};
         for (Piece child : children) {
           const Vec3 centroid = (child.v[0] + child.v[1] + child.v[2]) / 3;
+          if (beyond_reach(child, centroid)) continue;
           const double depth = tool.depth(centroid);
           top = std::max(top, depth);
           if (depth > best.depth && (centroid - centre).norm() <= reach) best = Deepest{depth, centroid};

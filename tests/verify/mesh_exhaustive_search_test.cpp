@@ -124,6 +124,21 @@ TEST(MeshExhaustiveSearchReach, APositionWithTheMeshInItsReachCubeButNotInReachI
   EXPECT_LE(c.depth_bound_mm, 0.0);
 }
 
+TEST(MeshExhaustiveSearchReach, AShallowerTriangleJustBeyondReachDoesNotLoosenTheBound) {
+  // A plane 0.5 mm below the tip (deepest in reach -0.5 mm) and a small triangle at the core's height
+  // just beyond reach (12.74 to 12.76 mm from the centre: depth about -0.05 mm, shallower than the plane).
+  TriangleMesh m;
+  m.vertices = {Vec3(-30, -30, -0.5), Vec3(30, -30, -0.5), Vec3(30, 30, -0.5), Vec3(-30, 30, -0.5),
+                Vec3(12.74, -0.01, kTorus.ri), Vec3(12.76, -0.01, kTorus.ri), Vec3(12.75, 0.01, kTorus.ri)};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}};
+  const VerifyOptions opt = test::positions_only();
+  const VerifyReport report = verify_toolpath(test::single_vertical_position(Vec3(0, 0, 0)), m, kTorus, opt);
+  const PositionCheck& c = report.checks.at(0);
+  EXPECT_NEAR(c.max_penetration_mm, -0.5, 1e-9);
+  EXPECT_LE(c.depth_bound_mm, c.max_penetration_mm + 0.1 * opt.tolerance_mm + 1e-12)
+      << "the bound is the in-reach deepest's, not the nearer triangle's beyond reach";
+}
+
 INSTANTIATE_TEST_SUITE_P(FacetedTroughs, MeshExhaustiveSearch, ::testing::Values(2e-3, 0.3e-3, 0.0, -0.15e-3, -0.5e-3, -1.5e-3));
 
 }  // namespace
