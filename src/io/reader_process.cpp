@@ -110,7 +110,7 @@ bool readable_before(int fd, std::chrono::steady_clock::time_point deadline) {
     const int n = ::poll(&p, 1, static_cast<int>(std::clamp<long long>(left.count(), 0, 1 << 30)));
     if (n > 0) return true;  // data, end of file or an error: read() says which
     if (n < 0 && errno != EINTR) return true;
-    if (n == 0 && left.count() <= 0) return false;
+    if (left.count() <= 0) return false;  // nothing there at the deadline (or interrupted after it)
   }
 }
 

@@ -46,12 +46,25 @@ std::vector<double> creases(const HomogeneousNet& net, bool along_u) {
     // D1_{s-1,k} - D1_{s-2,k}; S_u = (A_u - w_u S) / w jumps by (J.head - J.w S) / w. It is zero for
     // every v if J_k = mu X_{s-1,k} with one mu for all k (then J = mu (A, w)); a mu per row alone is
     // not enough (each row smooth, the patch between them not). Anything else is taken for a crease.
+    // Compared in a frame whose origin o is a point of the knot line (homogeneous heads less w o): the
+    // condition is the same in any frame, but the tolerance must not grow with the part's distance
+    // from the origin (a review found a 4 % jump passing at 1e6 mm).
     const V4& first = X(s - 1, 0);
+    const Vec3 o = first.head<3>() / first.w();
+    const auto local = [&](const V4& x) {
+      V4 shifted = x;
+      shifted.head<3>() -= x.w() * o;
+      return shifted;
+    };
     const double mu = (D1(s - 1, 0) - D1(s - 2, 0)).w() / first.w();
     for (int k = 0; k < across; ++k) {
-      const V4 below = D1(s - 2, k), above = D1(s - 1, k);
-      const V4 off = (above - below) - mu * X(s - 1, k);
-      if (off.norm() > kJumpTolerance * std::max(below.norm(), above.norm())) {
+      const V4 below = local(D1(s - 2, k)), above = local(D1(s - 1, k));
+      const V4 off = (above - below) - mu * local(X(s - 1, k));
+      // The shift's own rounding (|o| times the weights' derivative) is part of the scale: far from the
+      // origin the homogeneous points carry that much rounding whatever the patch.
+      const double scale = std::max(below.norm(), above.norm()) +
+                           o.norm() * std::max(std::abs(D1(s - 2, k).w()), std::abs(D1(s - 1, k).w()));
+      if (off.norm() > kJumpTolerance * scale) {
         out.push_back(t[s]);
         break;
       }

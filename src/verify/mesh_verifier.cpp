@@ -533,7 +533,9 @@ class PositionVerifier {
       Piece root{{tri.a, tri.a + tri.e1, tri.a + tri.e2}, 0, 0};
       const Vec3 g = tri.centroid();
       if (beyond_reach(root, g)) return;
-      top = std::max(top, tool.depth(g));
+      const double depth_at_g = tool.depth(g);
+      top = std::max(top, depth_at_g);
+      if (depth_at_g > best.depth && (g - centre).norm() <= reach) best = Deepest{depth_at_g, g};
       root.bound = bound_piece(root, g);
       ++bounded;
       pieces_.push_back(root);

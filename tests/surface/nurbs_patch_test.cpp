@@ -463,6 +463,24 @@ TEST(NurbsPatch, RationalRowsEachSmoothAtADoubleKnotCanStillMakeACrease) {
   const Vec3 below = patch.jet(Vec2(0.5 - 1e-9, 0.5)).su, above = patch.jet(Vec2(0.5 + 1e-9, 0.5)).su;
   ASSERT_GT((above - below).norm(), 0.1) << "S_u jumps mid-way between the rows";
   EXPECT_TRUE(patch.creased_within(patch.param_lo(), patch.param_hi()));
+  // The same patch far from the origin (the tolerance must not grow with the distance; a review found
+  // a 4 % jump passing at 1e6 mm when the test was made in the file's frame), and a small crease
+  // there: one weight of the extruded arcs' second row nudged by 1e-4.
+  for (const double far : {1e6, 1e8}) {
+    NurbsData moved = d;
+    for (auto& row : moved.control_points)
+      for (Vec3& p : row) p += Vec3(far, -far, far);
+    EXPECT_TRUE(NurbsPatch(moved).creased_within(patch.param_lo(), patch.param_hi())) << far;
+    NurbsData small = moved;
+    for (int i = 0; i < 5; ++i) small.control_points[i][1] = small.control_points[i][0] + Vec3(0, 0, 2);  // an extrusion
+    for (int i = 0; i < 5; ++i) small.weights[i][1] = small.weights[i][0];
+    EXPECT_FALSE(NurbsPatch(small).creased_within(patch.param_lo(), patch.param_hi())) << "the extruded arcs, " << far;
+    small.weights[3][1] *= 1 + 1e-4;  // the point kept, its weight nudged
+    const NurbsPatch nudged(small);
+    const Vec3 b = nudged.jet(Vec2(0.5 - 1e-9, 1.0)).su, a = nudged.jet(Vec2(0.5 + 1e-9, 1.0)).su;
+    ASSERT_GT((a - b).norm(), 1e-6 * a.norm()) << "a small real jump at " << far;
+    EXPECT_TRUE(nudged.creased_within(patch.param_lo(), patch.param_hi())) << "a small crease at " << far;
+  }
   // Each row alone (the extrusion of either) is smooth there.
   for (int row = 0; row < 2; ++row) {
     NurbsData e = d;
