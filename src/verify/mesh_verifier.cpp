@@ -526,19 +526,23 @@ class PositionVerifier {
                                     cutter_, verify::core_point(cutter_, centre, axis, g), g, piece.v));
       return bound;
     };
+    // Evaluates a piece at its centroid (the deepest found may improve) and stacks it with its bound;
+    // a piece wholly beyond reach is left out.
+    const auto stack_piece = [&](Piece piece) {
+      const Vec3 g = (piece.v[0] + piece.v[1] + piece.v[2]) / 3;
+      if (beyond_reach(piece, g)) return;
+      const double depth = tool.depth(g);
+      top = std::max(top, depth);
+      if (depth > best.depth && (g - centre).norm() <= reach) best = Deepest{depth, g};
+      piece.bound = bound_piece(piece, g);
+      ++bounded;
+      pieces_.push_back(piece);
+    };
     auto consider = [&](int id, const CGAL::Bbox_3& reach_box) {
       const Triangle tri = triangle_of(mesh_, id);
       if (!boxes_overlap(bbox_of(tri), reach_box)) return;  // no point within reach: depth < 0 there
       pieces_.clear();
-      Piece root{{tri.a, tri.a + tri.e1, tri.a + tri.e2}, 0, 0};
-      const Vec3 g = tri.centroid();
-      if (beyond_reach(root, g)) return;
-      const double depth_at_g = tool.depth(g);
-      top = std::max(top, depth_at_g);
-      if (depth_at_g > best.depth && (g - centre).norm() <= reach) best = Deepest{depth_at_g, g};
-      root.bound = bound_piece(root, g);
-      ++bounded;
-      pieces_.push_back(root);
+      stack_piece(Piece{{tri.a, tri.a + tri.e1, tri.a + tri.e2}, 0, 0});
       while (!pieces_.empty()) {
         const Piece piece = pieces_.back();
         pieces_.pop_back();
@@ -552,20 +556,11 @@ class PositionVerifier {
         }
         const Vec3 &a = piece.v[0], &b = piece.v[1], &c = piece.v[2];
         const Vec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-        const Piece children[4] = {{{a, ab, ca}, 0, piece.level + 1},
-                                   {{ab, b, bc}, 0, piece.level + 1},
-                                   {{ca, bc, c}, 0, piece.level + 1},
-                                   {{bc, ca, ab}, 0, piece.level + 1}};
-        for (Piece child : children) {
-          const Vec3 centroid = (child.v[0] + child.v[1] + child.v[2]) / 3;
-          if (beyond_reach(child, centroid)) continue;
-          const double depth = tool.depth(centroid);
-          top = std::max(top, depth);
-          if (depth > best.depth && (centroid - centre).norm() <= reach) best = Deepest{depth, centroid};
-          child.bound = bound_piece(child, centroid);
-          ++bounded;
-          pieces_.push_back(child);
-        }
+        const int level = piece.level + 1;
+        stack_piece(Piece{{a, ab, ca}, 0, level});
+        stack_piece(Piece{{ab, b, bc}, 0, level});
+        stack_piece(Piece{{ca, bc, c}, 0, level});
+        stack_piece(Piece{{bc, ca, ab}, 0, level});
       }
       bar.depth = threshold();
     };
