@@ -213,6 +213,7 @@ int run_baselines(const std::vector<std::string>& args) {
       ("targets", po::value(&targets_text)->default_value(targets_text), "comma-separated scallop targets, mm")
       ("rows", po::value(&rows_text), "comma-separated rows (default: all)")
       ("sections", decimal_value(&s.scallop.section_spacing_mm), "the ridge's cross sections this far apart along a pass, mm")
+      ("refine", decimal_value(&s.scallop.refine_spacing_mm), "each peak of the ridge over the sections refined until sections this close, mm (0: none)")
       ("forward-step", decimal_value(&s.motion.forward_step_mm), "between positions along a pass, mm")
       ("step-tolerance", decimal_value(&s.scallop.step_tolerance_mm), "each side-step search stops within this, mm")
       ("threads", po::value(&s.threads)->default_value(s.threads), "threads (0: all)")
@@ -247,7 +248,7 @@ int run_baselines(const std::vector<std::string>& args) {
   out["started_utc"] = utc_now();
   out["threads"] = threads;
   out["cutter"] = {{"kind", "torus"}, {"ro_mm", 6.7}, {"ri_mm", 6.0}, {"ball_radius_mm", 12.7}};
-  out["options"] = {{"section_spacing_mm", s.scallop.section_spacing_mm}, {"forward_step_mm", s.motion.forward_step_mm},
+  out["options"] = {{"section_spacing_mm", s.scallop.section_spacing_mm}, {"refine_spacing_mm", s.scallop.refine_spacing_mm}, {"forward_step_mm", s.motion.forward_step_mm},
                     {"step_tolerance_mm", s.scallop.step_tolerance_mm}, {"quick", vm.count("quick") > 0}};
   if (!s.y_band.empty()) out["options"]["y_band_mm"] = s.y_band;
   out["results"] = nlohmann::json::array();

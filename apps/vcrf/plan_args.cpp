@@ -78,6 +78,8 @@ void add_motion_options(po::options_description& desc, PlanArgs& a) {
        "neighbouring passes stays at or below this, mm (docs/scallop.md); --side-step is then not used")
       ("scallop-sections", po::value(&a.scallop.section_spacing_mm)->default_value(a.scallop.section_spacing_mm, "4"),
        "--scallop: the ridge is measured on cross sections this far apart along each pass, mm")
+      ("scallop-refine", po::value(&a.scallop.refine_spacing_mm)->default_value(a.scallop.refine_spacing_mm, "0.5"),
+       "--scallop: each peak of the ridge over the sections is refined until sections this close, mm (0: none)")
       ("scallop-step-tolerance", po::value(&a.scallop.step_tolerance_mm)->default_value(a.scallop.step_tolerance_mm, "0.1"),
        "--scallop: each side step is found to within this, mm");
 }

@@ -95,6 +95,8 @@ struct ScallopOptions {
   double max_side_step_mm = 0;         ///< 0: the tool's width 2 (Ro + Ri)
   double section_spacing_mm = 4;       ///< the ridge is measured on cross sections this far apart along a pass
   double across_spacing_mm = 0.5;      ///< and sampled this finely across before its crests are bisected
+  /// and each local maximum over the sections refined until sections this close (0: not refined)
+  double refine_spacing_mm = 0.5;
   /// The sections stay this far from the pass ends (at most a quarter of the stretch both passes cover),
   /// as `vcrf verify --simulate` judges the scallop Ro + Ri inside the part; negative: Ro + Ri.
   double end_margin_mm = -1;

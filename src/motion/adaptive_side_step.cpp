@@ -39,6 +39,8 @@ class PassPlacer {
         run_{run.threads, {}}, region_(part, options.boundary), frame_(options.raster_angle_deg) {
     ridge_.section_spacing_mm = scallop.section_spacing_mm;
     ridge_.across_spacing_mm = scallop.across_spacing_mm;
+    ridge_.refine_spacing_mm = scallop.refine_spacing_mm;
+    ridge_.target_mm = scallop.target_mm;
     ridge_.threads = resolve_thread_count(run.threads);
     ridge_.end_margin_mm = scallop.end_margin_mm < 0 ? cutter.ro + cutter.ri : scallop.end_margin_mm;
   }
@@ -63,13 +65,16 @@ class PassPlacer {
 
   /// The trial `step` beyond `previous` (the pass at `a_previous`), its ridge measured.
   /// A pass on the far edge's line is the last one: its own strip is judged too, unless `own_strip` is false.
-  Trial trial(const RefinedPasses& previous, double a_previous, double step, int number, bool own_strip = true) {
+  /// Its ridge is judged against `target_mm` (refined between sections only while it may hold).
+  Trial trial(const RefinedPasses& previous, double a_previous, double step, int number, double target_mm,
+              bool own_strip = true) {
     Trial t{step, plan_pass(a_previous + step, number), {}};
     if (!t.usable()) {
       t.ridge.max_mm = std::numeric_limits<double>::infinity();
       return t;
     }
     RidgeOptions ridge = ridge_;
+    ridge.target_mm = target_mm;
     ridge.b_is_last = own_strip && a_previous + step >= last_line_ - kSameLineMm;  // nothing after it cuts its strip
     t.ridge = estimate_ridge(previous.segments, t.pass.segments, frame_.n, part_, cutter_, ridge, earlier_);
     return t;
@@ -98,16 +103,16 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
                 int number, const ScallopOptions& s, bool& held) {
   const double target = s.target_mm;
   if (upper <= s.min_side_step_mm) {  // no room for a search: the far edge, a hair away
-    Trial t = placer.trial(previous, a_previous, upper, number);
+    Trial t = placer.trial(previous, a_previous, upper, number, target);
     if (!t.ridge.holds(target)) held = false;
     return t;
   }
   std::optional<Trial> ok, fail;
-  Trial t = placer.trial(previous, a_previous, std::min(guess, upper), number);
+  Trial t = placer.trial(previous, a_previous, std::min(guess, upper), number, target);
   if (t.ridge.holds(target)) {
     while (t.ridge.holds(target) && t.step < upper) {
       ok = std::move(t);
-      t = placer.trial(previous, a_previous, std::min(upper, ok->step * kGrowth), number);
+      t = placer.trial(previous, a_previous, std::min(upper, ok->step * kGrowth), number, target);
     }
     if (t.ridge.holds(target)) return t;  // the largest step allowed holds it
     fail = std::move(t);
@@ -120,14 +125,14 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
         // something else (a pass's own profile, a blended stretch). Say so, and place the pass as far as
         // keeps the side step's own share within the target on top of that.
         held = false;
-        Trial smallest = placer.trial(previous, a_previous, s.min_side_step_mm, number);
+        Trial smallest = placer.trial(previous, a_previous, s.min_side_step_mm, number, target);
         if (!smallest.usable() || !std::isfinite(smallest.ridge.max_mm)) return smallest;
         ScallopOptions relaxed = s;
         relaxed.target_mm = smallest.ridge.max_mm + s.target_mm;
         bool ignored = true;
         return next_pass(placer, previous, a_previous, guess, upper, number, relaxed, ignored);
       }
-      t = placer.trial(previous, a_previous, smaller, number);
+      t = placer.trial(previous, a_previous, smaller, number, target);
     }
     ok = std::move(t);
   }
@@ -139,7 +144,7 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
       step = ok->step + std::clamp((target - r_ok) / (r_fail - r_ok), kSafeguard, 1 - kSafeguard) * width;
     // A --scallop-step-tolerance below the spacing of doubles: the bracket cannot be split any more.
     if (!(step > ok->step && step < fail->step)) break;
-    Trial m = placer.trial(previous, a_previous, step, number);
+    Trial m = placer.trial(previous, a_previous, step, number, target);
     (m.ridge.holds(target) ? ok : fail) = std::move(m);
   }
   return std::move(*ok);
@@ -156,6 +161,8 @@ void ScallopOptions::validate() const {
     throw InputError("the largest side step must be a non-negative number of mm (0: the tool's width)");
   if (!positive(section_spacing_mm)) throw InputError("the ridge's section spacing must be a positive number of mm");
   if (!positive(across_spacing_mm)) throw InputError("the ridge's spacing across must be a positive number of mm");
+  if (!(refine_spacing_mm >= 0) || !std::isfinite(refine_spacing_mm))
+    throw InputError("the ridge's refinement spacing must be a non-negative number of mm");
   if (!std::isfinite(end_margin_mm)) throw InputError("the ridge's end margin must be a finite number of mm");
   if (max_passes < 1) throw InputError("the largest number of passes must be at least 1");
 }
@@ -218,12 +225,12 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
     placer.set_earlier(std::move(earlier));
     std::optional<Trial> chosen;
     if (remaining <= max_step) {  // the far edge itself, if the ridge with it holds
-      Trial edge = placer.trial(passes.back(), a, remaining, number);
+      Trial edge = placer.trial(passes.back(), a, remaining, number, scallop.target_mm);
       if (edge.usable() && edge.ridge.holds(scallop.target_mm)) chosen = std::move(edge);
       else if (edge.usable()) {
         // What the last pass leaves inside its own strip no step before it changes: if the ridge up to
         // its strip holds, it is the last pass, and its strip is reported.
-        Trial inner = placer.trial(passes.back(), a, remaining, number, false);
+        Trial inner = placer.trial(passes.back(), a, remaining, number, scallop.target_mm, false);
         if (inner.ridge.holds(scallop.target_mm)) {
           out.last_strip_mm = edge.ridge.max_mm;
           out.target_held = false;

@@ -48,6 +48,8 @@ class UniformJudge {
         region_(part, options.boundary), frame_(options.raster_angle_deg) {
     ridge_.section_spacing_mm = scallop.section_spacing_mm;
     ridge_.across_spacing_mm = scallop.across_spacing_mm;
+    ridge_.refine_spacing_mm = scallop.refine_spacing_mm;
+    ridge_.target_mm = scallop.target_mm;
     ridge_.threads = resolve_thread_count(run.threads);
     ridge_.end_margin_mm = scallop.end_margin_mm < 0 ? cutter.ro + cutter.ri : scallop.end_margin_mm;
     max_step_ = scallop.max_side_step_mm > 0 ? scallop.max_side_step_mm : 2 * (cutter.ro + cutter.ri);

@@ -46,17 +46,15 @@ CoveredRegion::CoveredRegion(const Toolpath& path) {
   const PassContacts& first = std::min_element(passes.begin(), passes.end(), by_across)->second;
   const PassContacts& last = std::max_element(passes.begin(), passes.end(), by_across)->second;
 
-  along_lo_ = -std::numeric_limits<double>::infinity();
-  along_hi_ = std::numeric_limits<double>::infinity();
   for (const auto& [number, pass] : passes) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const ToolPosition* p : pass.cuts)
       for (const Vec2& c : contacts_xy(*p)) lo = std::min(lo, c.dot(along_)), hi = std::max(hi, c.dot(along_));
     // ... and never beyond the pass's first and last cut footprint.
     const double start = pass.cuts.front()->footprint.dot(along_), end = pass.cuts.back()->footprint.dot(along_);
-    along_lo_ = std::max({along_lo_, lo, std::min(start, end)});
-    along_hi_ = std::min({along_hi_, hi, std::max(start, end)});
+    spans_.push_back({pass.mean_across, std::max(lo, std::min(start, end)), std::min(hi, std::max(start, end))});
   }
+  std::sort(spans_.begin(), spans_.end(), [](const Span& a, const Span& b) { return a.across < b.across; });
   auto outer_trace = [&](const PassContacts& pass, bool lowest) {
     Trace trace;
     for (const ToolPosition* p : pass.cuts) {
@@ -84,7 +82,12 @@ bool CoveredRegion::contains(double x, double y) const {
   if (low_.empty() || high_.empty()) return false;
   const Vec2 p(x, y);
   const double along = p.dot(along_), across = p.dot(across_);
-  if (along < along_lo_ || along > along_hi_) return false;
+  // The passes on either side across (the outermost one alone beyond it).
+  const auto next = std::upper_bound(spans_.begin(), spans_.end(), across,
+                                     [](double v, const Span& s) { return v < s.across; });
+  const Span& after = next == spans_.end() ? spans_.back() : *next;
+  const Span& before = next == spans_.begin() ? spans_.front() : *(next - 1);
+  if (along < std::max(before.lo, after.lo) || along > std::min(before.hi, after.hi)) return false;
   return across >= interpolate(low_, along) && across <= interpolate(high_, along);
 }
 

@@ -25,6 +25,9 @@ constexpr double kParameterTolerance = 1e-7;     // golden-section stop, in step
 /// sampling error of the lowest pose is far below it at any sensible step).
 constexpr double kRefineMarginMm = 0.25;
 constexpr double kCrestToleranceMm = 1e-4;       // bisection of a crossing of the two envelopes
+/// Local maxima of the sections' ridge at or above this fraction of the target (or of the largest, with
+/// no target) are refined between the sections.
+constexpr double kRefineFraction = 0.5;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 simulate::Pose pose_at(const std::vector<ToolPosition>& run, double sigma, double ri) {
@@ -83,6 +86,9 @@ void RidgeOptions::validate() const {
   if (!(end_margin_mm >= 0) || !std::isfinite(end_margin_mm))
     throw InputError("ridge: the end margin must be a non-negative number of mm");
   if (sub_steps < 1 || sub_steps > 64) throw InputError("ridge: the sub-steps must be 1 to 64");
+  if (!(refine_spacing_mm >= 0) || !std::isfinite(refine_spacing_mm))
+    throw InputError("ridge: the refinement spacing must be a non-negative number of mm");
+  if (!(target_mm >= 0) || !std::isfinite(target_mm)) throw InputError("ridge: the target must be a non-negative number of mm");
 }
 
 namespace {
@@ -208,68 +214,106 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
     Vec2 where{0, 0};
     int uncut = 0;
   };
+  // The largest ridge across the section at `t` along the passes.
+  const auto section_ridge = [&](double t, std::vector<Sample>& scratch) {
+    SectionResult out;
+    const double from = contact_across(a, t, false), to = contact_across(b, t, options.b_is_last);
+    const double gap = to - from;
+    const int samples = std::max(2, static_cast<int>(std::ceil(std::abs(gap) / options.across_spacing_mm)));
+    const auto at = [&](double u) -> Vec2 { return (from + u * gap) * n + t * d; };
+    struct Point {
+      bool valid = false;
+      double surface = 0, ea = kInf, eb = kInf;
+    };
+    const auto evaluate = [&](double u) {
+      Point p;
+      const Vec2 xy = at(u);
+      const std::optional<double> z = design.height_at(xy);
+      if (!z) return p;
+      p.valid = true, p.surface = *z;
+      p.ea = envelope_z(a, cutter, xy, options.sub_steps, scratch);
+      for (const PassSweep* e : earlier) p.ea = std::min(p.ea, envelope_z(*e, cutter, xy, options.sub_steps, scratch));
+      p.eb = envelope_z(b, cutter, xy, options.sub_steps, scratch);
+      return p;
+    };
+    const auto record = [&](const Point& p, double u) {
+      if (!p.valid) return;
+      const double env = std::min(p.ea, p.eb);
+      // Under neither tool: a gap in a pass (stations off the part or on its edge), which no side step
+      // closes: counted, not a ridge.
+      if (!std::isfinite(env)) {
+        ++out.uncut;
+        return;
+      }
+      const double h = env - p.surface;
+      if (h > out.ridge) out.ridge = h, out.where = at(u);
+    };
+    Point previous;
+    double previous_u = 0;
+    for (int k = 0; k <= samples; ++k) {
+      const double u = static_cast<double>(k) / samples;
+      const Point p = evaluate(u);
+      record(p, u);
+      const bool both = p.valid && previous.valid && std::isfinite(p.ea) && std::isfinite(p.eb) &&
+                        std::isfinite(previous.ea) && std::isfinite(previous.eb);
+      if (k > 0 && both && (previous.ea - previous.eb) * (p.ea - p.eb) < 0) {
+        // A crest between the samples: bisect where the envelopes cross.
+        double u0 = previous_u, u1 = u;
+        const double sign0 = previous.ea - previous.eb;
+        for (int it = 0; it < kMaxBisectionSteps && (u1 - u0) * std::abs(gap) > kCrestToleranceMm; ++it) {
+          const double um = 0.5 * (u0 + u1);
+          const Point mid = evaluate(um);
+          if (!mid.valid || !std::isfinite(mid.ea) || !std::isfinite(mid.eb)) break;
+          ((mid.ea - mid.eb) * sign0 > 0 ? u0 : u1) = um;
+          record(mid, um);
+        }
+      }
+      previous = p, previous_u = u;
+    }
+    return out;
+  };
+  const auto make_scratch = [] { return std::make_unique<std::vector<Sample>>(); };
+  const int threads = std::max(1, options.threads);
   std::vector<SectionResult> results(sections.size());
-  for_each_chunk(sections.size(), std::max(1, options.threads), {}, [] { return std::make_unique<std::vector<Sample>>(); },
+  for_each_chunk(sections.size(), threads, {}, make_scratch,
                  [&](std::vector<Sample>& scratch, std::size_t begin, std::size_t end) {
-                   for (std::size_t s = begin; s < end; ++s) {
-                     SectionResult& out = results[s];
-                     const double from = contact_across(a, sections[s], false), to = contact_across(b, sections[s], options.b_is_last);
-                     const double gap = to - from;
-                     const int samples =
-                         std::max(2, static_cast<int>(std::ceil(std::abs(gap) / options.across_spacing_mm)));
-                     const auto at = [&](double u) -> Vec2 { return (from + u * gap) * n + sections[s] * d; };
-                     struct Point {
-                       bool valid = false;
-                       double surface = 0, ea = kInf, eb = kInf;
-                     };
-                     const auto evaluate = [&](double u) {
-                       Point p;
-                       const Vec2 xy = at(u);
-                       const std::optional<double> z = design.height_at(xy);
-                       if (!z) return p;
-                       p.valid = true, p.surface = *z;
-                       p.ea = envelope_z(a, cutter, xy, options.sub_steps, scratch);
-                       for (const PassSweep* e : earlier) p.ea = std::min(p.ea, envelope_z(*e, cutter, xy, options.sub_steps, scratch));
-                       p.eb = envelope_z(b, cutter, xy, options.sub_steps, scratch);
-                       return p;
-                     };
-                     const auto record = [&](const Point& p, double u) {
-                       if (!p.valid) return;
-                       const double env = std::min(p.ea, p.eb);
-                       // Under neither tool: a gap in a pass (stations off the part or on its edge),
-                       // which no side step closes: counted, not a ridge.
-                       if (!std::isfinite(env)) {
-                         ++out.uncut;
-                         return;
+                   for (std::size_t s = begin; s < end; ++s) results[s] = section_ridge(sections[s], scratch);
+                 });
+
+  // Between the sections the ridge can peak higher: each local maximum worth it is refined, the best of
+  // it and the sections half as far on either side kept, until they are refine_spacing_mm apart.
+  double coarse_max = -kInf;
+  for (const SectionResult& r : results) coarse_max = std::max(coarse_max, r.ridge);
+  std::vector<std::size_t> peaks;
+  const bool decided = options.target_mm > 0 && coarse_max > options.target_mm;  // fails already
+  const double worth = options.target_mm > 0 ? kRefineFraction * options.target_mm : kRefineFraction * coarse_max;
+  if (options.refine_spacing_mm > 0 && sections.size() > 1 && !decided && std::isfinite(coarse_max))
+    for (std::size_t s = 0; s < results.size(); ++s) {
+      const double r = results[s].ridge;
+      if (r < worth || r == -kInf) continue;
+      if ((s > 0 && results[s - 1].ridge > r) || (s + 1 < results.size() && results[s + 1].ridge >= r)) continue;
+      peaks.push_back(s);
+    }
+  std::vector<SectionResult> refined(peaks.size());
+  const double spacing = sections.size() > 1 ? sections[1] - sections[0] : 0;
+  for_each_chunk(peaks.size(), threads, {}, make_scratch,
+                 [&](std::vector<Sample>& scratch, std::size_t begin, std::size_t end) {
+                   for (std::size_t k = begin; k < end; ++k) {
+                     double centre = sections[peaks[k]];
+                     SectionResult best = results[peaks[k]];
+                     double w = spacing / 2;
+                     for (int it = 0; it < kMaxBisectionSteps && w >= options.refine_spacing_mm * (1 - 1e-9); ++it, w /= 2) {
+                       const double c = centre;
+                       for (const double t : {c - w, c + w}) {
+                         if (t < t_lo || t > t_hi) continue;
+                         const SectionResult r = section_ridge(t, scratch);
+                         if (r.ridge > best.ridge) best = r, centre = t;
                        }
-                       const double h = env - p.surface;
-                       if (h > out.ridge) out.ridge = h, out.where = at(u);
-                     };
-                     Point previous;
-                     double previous_u = 0;
-                     for (int k = 0; k <= samples; ++k) {
-                       const double u = static_cast<double>(k) / samples;
-                       const Point p = evaluate(u);
-                       record(p, u);
-                       const bool both = p.valid && previous.valid && std::isfinite(p.ea) && std::isfinite(p.eb) &&
-                                         std::isfinite(previous.ea) && std::isfinite(previous.eb);
-                       if (k > 0 && both && (previous.ea - previous.eb) * (p.ea - p.eb) < 0) {
-                         // A crest between the samples: bisect where the envelopes cross.
-                         double u0 = previous_u, u1 = u;
-                         const double sign0 = previous.ea - previous.eb;
-                         Point mid;
-                         for (int it = 0; it < kMaxBisectionSteps && (u1 - u0) * std::abs(gap) > kCrestToleranceMm; ++it) {
-                           const double um = 0.5 * (u0 + u1);
-                           mid = evaluate(um);
-                           if (!mid.valid || !std::isfinite(mid.ea) || !std::isfinite(mid.eb)) break;
-                           ((mid.ea - mid.eb) * sign0 > 0 ? u0 : u1) = um;
-                           record(mid, um);
-                         }
-                       }
-                       previous = p, previous_u = u;
                      }
+                     refined[k] = best;
                    }
                  });
+  report.refined_sections = static_cast<int>(peaks.size());
   double sum = 0;
   int counted = 0;
   for (const SectionResult& r : results) {
@@ -280,6 +324,8 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
     if (std::isfinite(r.ridge)) sum += r.ridge, ++counted;
   }
   report.mean_mm = counted > 0 ? sum / counted : 0;
+  for (const SectionResult& r : refined)
+    if (r.ridge > report.max_mm) report.max_mm = r.ridge, report.where = r.where;
   return report;
 }
 

@@ -22,6 +22,13 @@ struct RidgeOptions {
   /// Sections stay this far inside the stretch both passes cover (at most a quarter of its length): near
   /// a pass end the lowest cut of a cross section comes from poses beyond the end, which do not exist.
   double end_margin_mm = 0;
+  /// Each local maximum of the sections' ridge (at least half the target, or half the largest) is
+  /// refined between its neighbours until sections this close (0: not refined): a ridge peaking between
+  /// the sections would otherwise be missed.
+  double refine_spacing_mm = 0.5;
+  /// The target the ridge is judged against (0: none). With one, nothing is refined once a section
+  /// exceeds it (the answer is known), and the local maxima worth refining are those above half of it.
+  double target_mm = 0;
   int sub_steps = 2;                ///< poses sampled per step between cuts before the lowest is refined
   int threads = 1;                  ///< sections in parallel (the result does not depend on it)
   /// b is the last pass: its own strip, up to its contact farthest from a, is judged too.
@@ -32,9 +39,10 @@ struct RidgeOptions {
 
 struct RidgeReport {
   double max_mm = 0;   ///< the largest ridge over the sections
-  double mean_mm = 0;  ///< the mean of each section's largest ridge (over the sections with a ridge)
+  double mean_mm = 0;  ///< the mean of each section's largest ridge (over the evenly spaced sections with a ridge)
   Vec2 where{0, 0};    ///< XY of the largest
-  int sections = 0;    ///< sections with design surface between the passes
+  int sections = 0;    ///< sections with design surface between the passes (the evenly spaced ones)
+  int refined_sections = 0;  ///< local maxima refined between them
   /// Points between the passes, on the surface, under neither pass's tool (a gap in a pass, where its
   /// stations were off the part or on its edge): counted, not part of the ridge.
   int uncut_points = 0;

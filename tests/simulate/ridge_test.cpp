@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "vcrf/bezier_patch.h"
+#include "vcrf/error.h"
 #include "vcrf/motion.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
@@ -122,6 +123,55 @@ TEST(Ridge, TwoPlannedPassesOnTheConcaveSurfaceMatchTheSimulation) {
   const double tolerance = 0.05 * r.max_mm + 2e-4;
   EXPECT_LE(inner, r.max_mm + tolerance);
   EXPECT_NEAR(near_crest, r.max_mm, tolerance);
+}
+
+/// A ridge peaking between the sections: pass b bulges away from a, most at y = 18 (a smooth bump of
+/// 2 mm), so the step there is 16 mm against 14 elsewhere. With the sections 3.9 mm apart the peak lies
+/// between two of them; refined, the largest ridge is the one densely spaced sections find.
+TEST(Ridge, APeakBetweenTheSectionsIsRefinedToTheDenseSectionsAnswer) {
+  const PatchSurface part(plane(), 1.0);
+  const double step = 14;
+  PassSweep b = pass_on_plane(step, 0);
+  for (ToolPosition& p : b[0]) {
+    const double bump = 2 * std::exp(-std::pow((p.footprint.y() - 18) / 4, 2));
+    p.footprint.x() += bump, p.tip.x() += bump, p.p1->x() += bump;
+  }
+  const auto ridge = [&](double sections, double refine) {
+    RidgeOptions options;
+    options.end_margin_mm = 6;
+    options.section_spacing_mm = sections;
+    options.refine_spacing_mm = refine;
+    return estimate_ridge(pass_on_plane(0, 0), b, Vec2(1, 0), part, kTorus, options);
+  };
+  const RidgeReport dense = ridge(0.05, 0), coarse = ridge(4, 0), refined = ridge(4, 0.05);
+  // The peak's ridge lies between the straight passes' at 14 and 16 mm (0.0075 and 0.1425 mm).
+  EXPECT_GT(dense.max_mm, 0.08);
+  EXPECT_LT(dense.max_mm, 0.1425);
+  EXPECT_LT(coarse.max_mm, dense.max_mm - 0.01);  // the sections alone miss it
+  // The pass is linear between its stations, so the ridge has a kink at y = 18 (sloping by ~0.04 mm per
+  // mm): the refinement's last spacing (~0.06 mm) decides how near it gets.
+  EXPECT_NEAR(refined.max_mm, dense.max_mm, 0.04 * 0.06);
+  EXPECT_NEAR(refined.where.y(), dense.where.y(), 0.1);
+  EXPECT_GT(refined.refined_sections, 0);
+  EXPECT_EQ(refined.sections, coarse.sections);  // the mean is over the evenly spaced sections
+  EXPECT_DOUBLE_EQ(refined.mean_mm, coarse.mean_mm);
+}
+
+/// With a target, a ridge already over it is not refined (the answer is known) and peaks well below
+/// half of it are left alone.
+TEST(Ridge, RefinementStopsWhereTheTargetDecides) {
+  const PatchSurface part(plane(), 1.0);
+  RidgeOptions options;
+  options.end_margin_mm = 6;
+  options.target_mm = 0.001;  // the straight passes 16 mm apart leave 0.1425 mm
+  const RidgeReport over = estimate_ridge(pass_on_plane(0, 0), pass_on_plane(16, 0), Vec2(1, 0), part, kTorus, options);
+  EXPECT_EQ(over.refined_sections, 0);
+  EXPECT_NEAR(over.max_mm, 0.1425, 1e-3);
+  options.target_mm = 10;  // far above: the peaks are below half of it
+  const RidgeReport under = estimate_ridge(pass_on_plane(0, 0), pass_on_plane(16, 0), Vec2(1, 0), part, kTorus, options);
+  EXPECT_EQ(under.refined_sections, 0);
+  options.refine_spacing_mm = -1;
+  EXPECT_THROW((void)estimate_ridge(pass_on_plane(0, 0), pass_on_plane(16, 0), Vec2(1, 0), part, kTorus, options), InputError);
 }
 
 }  // namespace

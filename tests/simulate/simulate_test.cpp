@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "simulate/covered_region.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -136,6 +138,30 @@ TEST(Simulate, CoveredRegionStopsAtTheOuterContacts) {
   EXPECT_FALSE(covered(-1, 20));   // outside the first pass's contacts
   EXPECT_FALSE(covered(37, 20));   // and the last's
   EXPECT_FALSE(covered(20, 39.5));  // beyond the last contact along the passes
+}
+
+// Three passes along y, x = 0, 10, 20, the last one ending at y = 20 (as an outer pass stopped by a
+// rim): the region between the first two runs on to y = 40; between the last two it ends at 20.
+TEST(Simulate, CoveredRegionIsBoundedByThePassesOnEitherSide) {
+  Toolpath path;
+  for (int pass = 0; pass < 3; ++pass)
+    for (int k = 0; k <= (pass == 2 ? 10 : 20); ++k) {
+      ToolPosition p;
+      p.pass = pass;
+      p.footprint = Vec2(10.0 * pass, 2.0 * k);
+      p.tip = Vec3(p.footprint.x(), p.footprint.y(), 0), p.axis = Vec3(0, 0, 1);
+      p.p1 = p.tip;
+      path.positions.push_back(p);
+    }
+  const simulate::CoveredRegion region(path);
+  EXPECT_TRUE(region.contains(5, 30));    // between passes 0 and 1, beyond the last pass's end
+  EXPECT_TRUE(region.contains(0, 40));
+  EXPECT_TRUE(region.contains(15, 10));   // between passes 1 and 2, within both
+  EXPECT_FALSE(region.contains(15, 30));  // between passes 1 and 2, beyond the last one's end
+  EXPECT_FALSE(region.contains(20, 21));
+  EXPECT_FALSE(region.contains(5, 40.5)); // beyond every pass's end
+  EXPECT_FALSE(region.contains(-0.5, 10)); // outside the first pass's contacts
+  EXPECT_FALSE(region.contains(20.5, 10)); // and the last's
 }
 
 TEST(Simulate, HeightMapCsvHasOneLinePerSurfacePoint) {
