@@ -62,7 +62,8 @@ void print_motion(const MotionReport& m) {
                 m.steps_material_left);
 }
 
-void print_scallop(const ScallopReport& s, double target_mm) {
+void print_scallop(const ScallopReport& s, double target_mm, const std::vector<ScallopCandidate>& candidates,
+                   const std::vector<std::string>& names) {
   std::printf("  scallop        target %g mm: %d passes (%d planned while searching), ridge max %.4f mean %.4f mm%s\n",
               target_mm, s.passes, s.passes_tried, s.ridge_max_mm, s.ridge_mean_mm,
               s.target_held ? "" : "  NOT HELD everywhere (below)");
@@ -78,6 +79,10 @@ void print_scallop(const ScallopReport& s, double target_mm) {
     steps += buf;
   }
   std::printf("  side steps     %s mm\n", steps.empty() ? "(one pass)" : steps.c_str());
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    std::printf("  %-14s %s: %d passes, %.1f mm of cut%s%s\n", k == 0 ? "orientations" : "", names.at(k).c_str(),
+                candidates[k].passes, candidates[k].cutting_length_mm, candidates[k].target_held ? "" : " (not held)",
+                static_cast<int>(k) == s.planner ? "  <- kept" : "");
 }
 
 void print_summary(const Toolpath& path, const std::string& surface, const Cutter& cutter, double seconds,
@@ -147,7 +152,8 @@ ToolpathProvenance plan_provenance(const Cutter& cutter, const std::string& surf
 }
 
 /// What --scallop reached, in the toolpath's provenance (JSON keeps it): "scallop.*" keys.
-void add_scallop_provenance(const ScallopReport& s, ToolpathProvenance& p) {
+void add_scallop_provenance(const ScallopReport& s, const std::vector<std::string>& planner_names,
+                            ToolpathProvenance& p) {
   const auto text = [](double v) {
     std::ostringstream out;
     out << v;
@@ -162,6 +168,7 @@ void add_scallop_provenance(const ScallopReport& s, ToolpathProvenance& p) {
   std::string offsets;
   for (double a : s.offsets_mm) offsets += (offsets.empty() ? "" : " ") + text(a);
   p.options["scallop.pass_offsets_mm"] = offsets;
+  if (planner_names.size() > 1) p.options["scallop.orientation"] = planner_names.at(s.planner);
 }
 
 /// Stations not cut for `status`: how many, and the first one's tip. A motion plan has counted them
@@ -248,14 +255,26 @@ int run_plan(const std::vector<std::string>& args) {
   const bool scallop = vm.count("scallop") > 0;
   if (scallop && positions_only) throw InputError("--scallop plans motion: it does not go with --positions-only");
   ScallopReport scallop_report;
+  // --orientation widest-strip: the paper orientation as the second choice of every pass.
+  PlanOptions paper_options = plan_args.options;
+  paper_options.orientation.policy = OrientationPolicy::Paper;
+  std::unique_ptr<Planner> paper_planner =
+      scallop && plan_args.widest_strip ? std::make_unique<Planner>(*surface, cutter, paper_options) : nullptr;
+  std::vector<const Planner*> planners{&planner};
+  std::vector<std::string> names{to_string(plan_args.options.orientation.policy)};
+  if (paper_planner) planners.push_back(paper_planner.get()), names.emplace_back(to_string(OrientationPolicy::Paper));
+  std::vector<ScallopCandidate> candidates;
   Toolpath path = positions_only ? planner.plan(footprint, run)
-                  : scallop      ? plan_motion_for_scallop(planner, *surface, cutter, motion_options, plan_args.scallop,
-                                                           run, &motion, &scallop_report)
+                  : scallop      ? plan_motion_for_scallop(planners, *surface, cutter, motion_options, plan_args.scallop,
+                                                           run, &motion, &scallop_report, &candidates)
                                  : plan_motion(planner, *surface, cutter, motion_options, run, &motion);
   progress.finish();
   if (!vm.count("quiet")) warn_of_refused_stations(path, positions_only ? nullptr : &motion);
   path.provenance = plan_provenance(cutter, surface_spec, vm, positions_only);
-  if (scallop) add_scallop_provenance(scallop_report, path.provenance);
+  if (scallop) {
+    add_scallop_provenance(scallop_report, names, path.provenance);
+    if (plan_args.widest_strip) path.provenance.options["orientation"] = kWidestStrip;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   PostOutcome post_outcome;
   if (post) post_outcome = write_post_output(path, cutter, format, post_args, out);
@@ -265,7 +284,7 @@ int run_plan(const std::vector<std::string>& args) {
   print_post_outcome(post_outcome, "vcrf plan", !summary, std::cout, std::cerr);
   if (summary) print_summary(path, part.name(), cutter, seconds, resolve_thread_count(plan_args.threads), out,
                                            positions_only ? nullptr : &motion);
-  if (summary && scallop) print_scallop(scallop_report, plan_args.scallop.target_mm);
+  if (summary && scallop) print_scallop(scallop_report, plan_args.scallop.target_mm, planners.size() > 1 ? candidates : std::vector<ScallopCandidate>{}, names);
   if (summary)
     if (const auto* smooth = dynamic_cast<const SmoothedMeshSurface*>(surface.get()))
       std::printf("  mesh vs model  %.3g mm  (the mesh's largest deviation from its smooth model: contacts can stay off\n"

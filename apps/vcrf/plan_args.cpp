@@ -22,7 +22,7 @@ TiltSense sense_from_string(const std::string& s) {
 OrientationPolicy orientation_from_string(const std::string& s) {
   for (OrientationPolicy p : {OrientationPolicy::Paper, OrientationPolicy::AcrossFeed, OrientationPolicy::CurvatureMatched})
     if (s == to_string(p)) return p;
-  throw InputError("unknown --orientation '" + s + "' (known: paper, across-feed, curvature-matched)");
+  throw InputError("unknown --orientation '" + s + "' (known: paper, across-feed, curvature-matched, widest-strip)");
 }
 
 PassAxis pass_axis_from_string(const std::string& s) {
@@ -76,9 +76,9 @@ void add_motion_options(po::options_description& desc, PlanArgs& a) {
        "no step along a pass is halved below this, mm")
       ("scallop", po::value(&a.scallop.target_mm), "choose the side step pass by pass so that the ridge between "
        "neighbouring passes stays at or below this, mm (docs/scallop.md); --side-step is then not used")
-      ("scallop-sections", po::value(&a.scallop.section_spacing_mm)->default_value(a.scallop.section_spacing_mm, "4"),
+      ("scallop-sections", po::value(&a.scallop.section_spacing_mm)->default_value(a.scallop.section_spacing_mm, "2"),
        "--scallop: the ridge is measured on cross sections this far apart along each pass, mm")
-      ("scallop-refine", po::value(&a.scallop.refine_spacing_mm)->default_value(a.scallop.refine_spacing_mm, "0.5"),
+      ("scallop-refine", po::value(&a.scallop.refine_spacing_mm)->default_value(a.scallop.refine_spacing_mm, "0.25"),
        "--scallop: each peak of the ridge over the sections is refined until sections this close, mm (0: none)")
       ("scallop-step-tolerance", po::value(&a.scallop.step_tolerance_mm)->default_value(a.scallop.step_tolerance_mm, "0.1"),
        "--scallop: each side step is found to within this, mm");
@@ -144,7 +144,8 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
       ("orientation", po::value(&a.orientation)->default_value(a.orientation),
        "plane the tool tilts in: paper (vertical drop, the vertical plane through P), across-feed (leant across "
        "the passes: the second contact lands across the feed) or curvature-matched (leant along the passes, "
-       "rolled until the tool's cross-feed curvature matches the surface's); docs/scallop.md")
+       "rolled until the tool's cross-feed curvature matches the surface's) or, with --scallop, widest-strip (each "
+       "pass planned with curvature-matched and paper, the wider step kept: the default of --scallop); docs/scallop.md")
       ("starts", po::value(&opt.starts_per_search)->default_value(opt.starts_per_search),
        "lowest discrete local minima of the samples refined per search")
       ("mesh-model", po::value(&a.mesh_model)->default_value(a.mesh_model),
@@ -168,7 +169,11 @@ std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanA
   FootprintSpec& fp = a.footprint;
   a.options.sense = sense_from_string(a.sense);
   a.options.warm_starts = !a.cold_starts;
-  a.options.orientation.policy = orientation_from_string(a.orientation);
+  a.widest_strip = a.orientation == kWidestStrip || (a.scallop.target_mm > 0 && vm["orientation"].defaulted());
+  a.options.orientation.policy =
+      a.widest_strip ? OrientationPolicy::CurvatureMatched : orientation_from_string(a.orientation);
+  if (a.orientation == kWidestStrip && !(a.scallop.target_mm > 0))
+    throw InputError("--orientation widest-strip chooses the orientation pass by pass for --scallop: give --scallop H");
   if (a.strategy == "refined") a.options.strategy = PlanStrategy::Refined;
   else if (a.strategy == "full-grid") a.options.strategy = PlanStrategy::FullGrid;
   else throw InputError("unknown --strategy '" + a.strategy + "' (known: refined, full-grid)");

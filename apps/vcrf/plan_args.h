@@ -11,6 +11,9 @@
 
 namespace vcrf::cli {
 
+/// The --orientation that picks, pass by pass, the wider of curvature-matched and paper (with --scallop).
+inline constexpr const char* kWidestStrip = "widest-strip";
+
 struct PlanArgs {
   PlanOptions options;
   FootprintSpec footprint = paper_footprint();
@@ -19,6 +22,9 @@ struct PlanArgs {
   std::string pass_direction = "y";
   std::string strategy = "refined";
   std::string orientation = "paper";
+  /// --orientation widest-strip (or --scallop without --orientation): each pass planned with the
+  /// curvature-matched and the paper orientation, the wider kept (docs/scallop.md, "The widest strip").
+  bool widest_strip = false;
   std::string mesh_model = "exact";
   int threads = 0;  ///< 0: one per CPU this process may run on
   bool cold_starts = false;  ///< --cold-starts: no warm starts along a pass (PlanOptions::warm_starts off)

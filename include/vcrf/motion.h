@@ -93,13 +93,16 @@ struct ScallopOptions {
   double step_tolerance_mm = 0.1;      ///< the search for each side step stops within this of the largest
   double min_side_step_mm = 0.1;       ///< a target not held at this step is reported as not reachable
   double max_side_step_mm = 0;         ///< 0: the tool's width 2 (Ro + Ri)
-  double section_spacing_mm = 4;       ///< the ridge is measured on cross sections this far apart along a pass
+  double section_spacing_mm = 2;       ///< the ridge is measured on cross sections this far apart along a pass
   double across_spacing_mm = 0.5;      ///< and sampled this finely across before its crests are bisected
   /// and each local maximum over the sections refined until sections this close (0: not refined)
-  double refine_spacing_mm = 0.5;
-  /// The sections stay this far from the pass ends (at most a quarter of the stretch both passes cover),
-  /// as `vcrf verify --simulate` judges the scallop Ro + Ri inside the part; negative: Ro + Ri.
-  double end_margin_mm = -1;
+  double refine_spacing_mm = 0.25;
+  /// The ridge is judged at least this far inside the part's XY bounds, where `vcrf verify --simulate`
+  /// judges the scallop (negative: Ro + Ri, as it does) ...
+  double edge_margin_mm = -1;
+  /// ... and this far from the pass ends (at most a quarter of the stretch both passes cover). 0: up to
+  /// them (a pass ending inside that margin, its stations dropped at the part's edge, is judged where it ends).
+  double end_margin_mm = 0;
   int max_passes = 2000;               ///< more than this is a target too small for the part, refused
   /// @throw InputError naming the first bad option.
   void validate() const;
@@ -118,6 +121,7 @@ struct ScallopReport {
   double last_strip_mm = 0;        ///< the ridge inside the last pass's own strip, when it exceeds the target
   std::vector<double> offsets_mm;  ///< each pass line's offset across the passes (along n)
   std::vector<double> ridges_mm;   ///< the largest ridge between pass k and k + 1
+  int planner = 0;                 ///< with several planners: which one's plan this is (index)
 };
 
 /// As plan_motion(), but the passes are placed one by one: the first on the region's near edge, each
@@ -130,6 +134,24 @@ struct ScallopReport {
                                                const MotionOptions& options, const ScallopOptions& scallop,
                                                const PlanExecution& run = {}, MotionReport* report = nullptr,
                                                ScallopReport* scallop_report = nullptr);
+
+/// What one planner's scallop-driven plan reached, among several (below).
+struct ScallopCandidate {
+  int passes = 0;
+  double cutting_length_mm = 0;
+  bool target_held = true;
+};
+
+/// As above, planned with each of several planners (e.g. one per orientation policy, docs/scallop.md
+/// "The widest strip"), the plan with the fewest passes kept (then one that holds the target, then the
+/// shorter cutting length, then the planner given first); scallop_report->planner says which, and
+/// `candidates` (if given) what each reached, in the planners' order.
+/// @throw InputError as above, or for no planner.
+[[nodiscard]] Toolpath plan_motion_for_scallop(const std::vector<const Planner*>& planners, const PartSurface& part,
+                                               const Cutter& cutter, const MotionOptions& options,
+                                               const ScallopOptions& scallop, const PlanExecution& run = {},
+                                               MotionReport* report = nullptr, ScallopReport* scallop_report = nullptr,
+                                               std::vector<ScallopCandidate>* candidates = nullptr);
 
 /// Length of the tip's path over every cutting segment (consecutive cut rows of one pass), mm.
 [[nodiscard]] double cutting_length_mm(const Toolpath& path);

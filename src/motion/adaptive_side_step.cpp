@@ -6,6 +6,7 @@
 #include <cmath>
 #include <deque>
 #include <optional>
+#include <tuple>
 
 #include "motion/motion_steps.h"
 #include "simulate/ridge.h"
@@ -35,17 +36,19 @@ class PassPlacer {
  public:
   PassPlacer(const Planner& planner, const PartSurface& part, const Cutter& cutter, const MotionOptions& options,
              const ScallopOptions& scallop, const PlanExecution& run)
-      : planner_(planner), part_(part), cutter_(cutter), options_(options), scallop_(scallop),
+      : planner_(&planner), part_(part), cutter_(cutter), options_(options), scallop_(scallop),
         run_{run.threads, {}}, region_(part, options.boundary), frame_(options.raster_angle_deg) {
     ridge_.section_spacing_mm = scallop.section_spacing_mm;
     ridge_.across_spacing_mm = scallop.across_spacing_mm;
     ridge_.refine_spacing_mm = scallop.refine_spacing_mm;
     ridge_.target_mm = scallop.target_mm;
     ridge_.threads = resolve_thread_count(run.threads);
-    ridge_.end_margin_mm = scallop.end_margin_mm < 0 ? cutter.ro + cutter.ri : scallop.end_margin_mm;
+    ridge_.end_margin_mm = scallop.end_margin_mm;
+    ridge_.edge_margin_mm = scallop.edge_margin_mm < 0 ? cutter.ro + cutter.ri : scallop.edge_margin_mm;
   }
 
   [[nodiscard]] AcrossExtent extent() const { return across_extent(region_, frame_); }
+
 
   /// The pass on the line at `a`, numbered `number`, planned, clipped and refined.
   RefinedPasses plan_pass(double a, int number) {
@@ -54,7 +57,7 @@ class PassPlacer {
     layout.stations = pass_stations(region_, options_, a, number);
     if (layout.stations.empty()) return {};
     layout.passes = 1;
-    return refine_passes(planner_, region_, layout, options_, run_);
+    return refine_passes(*planner_, region_, layout, options_, run_);
   }
 
   /// The far edge's line: a pass there is the last.
@@ -83,7 +86,7 @@ class PassPlacer {
   [[nodiscard]] int tried() const { return tried_; }
 
  private:
-  const Planner& planner_;
+  const Planner* planner_;
   const PartSurface& part_;
   const Cutter& cutter_;
   const MotionOptions& options_;
@@ -163,7 +166,9 @@ void ScallopOptions::validate() const {
   if (!positive(across_spacing_mm)) throw InputError("the ridge's spacing across must be a positive number of mm");
   if (!(refine_spacing_mm >= 0) || !std::isfinite(refine_spacing_mm))
     throw InputError("the ridge's refinement spacing must be a non-negative number of mm");
-  if (!std::isfinite(end_margin_mm)) throw InputError("the ridge's end margin must be a finite number of mm");
+  if (!(end_margin_mm >= 0) || !std::isfinite(end_margin_mm))
+    throw InputError("the ridge's end margin must be a non-negative number of mm");
+  if (!std::isfinite(edge_margin_mm)) throw InputError("the ridge's edge margin must be a finite number of mm");
   if (max_passes < 1) throw InputError("the largest number of passes must be at least 1");
 }
 
@@ -260,6 +265,33 @@ Toolpath plan_motion_for_scallop(const Planner& planner, const PartSurface& part
   out.ridge_mean_mm = ridge_sections > 0 ? ridge_sum / ridge_sections : 0;
   if (scallop_report) *scallop_report = std::move(out);
   return path;
+}
+
+Toolpath plan_motion_for_scallop(const std::vector<const Planner*>& planners, const PartSurface& part,
+                                 const Cutter& cutter, const MotionOptions& options, const ScallopOptions& scallop,
+                                 const PlanExecution& run, MotionReport* report, ScallopReport* scallop_report,
+                                 std::vector<ScallopCandidate>* candidates) {
+  if (planners.empty() || std::find(planners.begin(), planners.end(), nullptr) != planners.end())
+    throw InputError("the scallop-driven planner needs at least one planner");
+  std::optional<Toolpath> best;
+  MotionReport best_motion;
+  ScallopReport best_scallop;
+  if (candidates) candidates->clear();
+  for (std::size_t k = 0; k < planners.size(); ++k) {
+    MotionReport motion;
+    ScallopReport s;
+    Toolpath path = plan_motion_for_scallop(*planners[k], part, cutter, options, scallop, run, &motion, &s);
+    if (candidates) candidates->push_back({s.passes, s.cutting_length_mm, s.target_held});
+    // Fewer passes; then one that holds the target; then the shorter cut; then the planner given first.
+    const auto rank = [](const ScallopReport& r) { return std::tuple(-r.passes, r.target_held, -r.cutting_length_mm); };
+    if (!best || rank(s) > rank(best_scallop)) {
+      best = std::move(path), best_motion = std::move(motion), best_scallop = std::move(s);
+      best_scallop.planner = static_cast<int>(k);
+    }
+  }
+  if (report) *report = std::move(best_motion);
+  if (scallop_report) *scallop_report = std::move(best_scallop);
+  return std::move(*best);
 }
 
 }  // namespace vcrf

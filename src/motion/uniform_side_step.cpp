@@ -51,7 +51,8 @@ class UniformJudge {
     ridge_.refine_spacing_mm = scallop.refine_spacing_mm;
     ridge_.target_mm = scallop.target_mm;
     ridge_.threads = resolve_thread_count(run.threads);
-    ridge_.end_margin_mm = scallop.end_margin_mm < 0 ? cutter.ro + cutter.ri : scallop.end_margin_mm;
+    ridge_.end_margin_mm = scallop.end_margin_mm;
+    ridge_.edge_margin_mm = scallop.edge_margin_mm < 0 ? cutter.ro + cutter.ri : scallop.edge_margin_mm;
     max_step_ = scallop.max_side_step_mm > 0 ? scallop.max_side_step_mm : 2 * (cutter.ro + cutter.ri);
     extent_ = across_extent(region_, frame_);
     if (extent_.hi - extent_.lo > 4 * kEdgeInsetMm) extent_.lo += kEdgeInsetMm, extent_.hi -= kEdgeInsetMm;

@@ -89,6 +89,7 @@ void RidgeOptions::validate() const {
   if (!(refine_spacing_mm >= 0) || !std::isfinite(refine_spacing_mm))
     throw InputError("ridge: the refinement spacing must be a non-negative number of mm");
   if (!(target_mm >= 0) || !std::isfinite(target_mm)) throw InputError("ridge: the target must be a non-negative number of mm");
+  if (std::isnan(edge_margin_mm) || std::isinf(edge_margin_mm)) throw InputError("ridge: the edge margin must be a number of mm");
 }
 
 namespace {
@@ -182,12 +183,27 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
   // The pass ends are left out by the margin, or the middle half of a stretch shorter than four margins.
   const double common_lo = std::max(lo_a, lo_b), common_hi = std::min(hi_a, hi_b);
   const double margin = std::min(options.end_margin_mm, std::max(0.0, common_hi - common_lo) / 4);
-  const double t_lo = common_lo + margin, t_hi = common_hi - margin;
+  const PartSurface& design = part.clearance_surface() ? *part.clearance_surface() : part;
+  const Box3 bounds = design.bounds();
+  double t_lo = common_lo + margin, t_hi = common_hi - margin;
+  if (options.edge_margin_mm >= 0) {
+    // No section beyond the judged box's extent along the passes (exact for passes along x or y).
+    const double m = options.edge_margin_mm;
+    double box_lo = kInf, box_hi = -kInf;
+    for (const double x : {bounds.min.x() + m, bounds.max.x() - m})
+      for (const double y : {bounds.min.y() + m, bounds.max.y() - m})
+        box_lo = std::min(box_lo, d.dot(Vec2(x, y))), box_hi = std::max(box_hi, d.dot(Vec2(x, y)));
+    t_lo = std::max(t_lo, box_lo), t_hi = std::min(t_hi, box_hi);
+  }
   RidgeReport report;
   if (!(t_lo <= t_hi)) return report;
   const std::vector<double> sections = t_hi - t_lo < 1e-9 ? std::vector<double>{t_lo}
                                                           : evenly_spaced(t_lo, t_hi, options.section_spacing_mm);
-  const PartSurface& design = part.clearance_surface() ? *part.clearance_surface() : part;
+  const auto judged = [&](const Vec2& xy) {
+    const double m = options.edge_margin_mm;
+    return m < 0 || (xy.x() >= bounds.min.x() + m && xy.x() <= bounds.max.x() - m && xy.y() >= bounds.min.y() + m &&
+                     xy.y() <= bounds.max.y() - m);
+  };
   // Across each section the passes touch the part at their contacts, not on their footprint lines: the
   // pair judges from pass a's contact nearest the passes before it to pass b's contact nearest a (the
   // stations nearest the section). a's own strip is judged here, with b; b's with the pass after it.
@@ -217,7 +233,25 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
   // The largest ridge across the section at `t` along the passes.
   const auto section_ridge = [&](double t, std::vector<Sample>& scratch) {
     SectionResult out;
-    const double from = contact_across(a, t, false), to = contact_across(b, t, options.b_is_last);
+    double from = contact_across(a, t, false), to = contact_across(b, t, options.b_is_last);
+    if (options.edge_margin_mm >= 0) {
+      // Only the judged box's part of the section (Liang-Barsky), so that its edge is a sample.
+      const Vec2 start = from * n + t * d, delta = (to - from) * n;
+      const double m = options.edge_margin_mm;
+      double u0 = 0, u1 = 1;
+      const auto clip = [&](double p, double q) {  // keeps p u <= q
+        if (p == 0) return q >= 0;
+        const double r = q / p;
+        if (p < 0) u0 = std::max(u0, r);
+        else u1 = std::min(u1, r);
+        return u0 <= u1;
+      };
+      if (!clip(-delta.x(), start.x() - (bounds.min.x() + m)) || !clip(delta.x(), bounds.max.x() - m - start.x()) ||
+          !clip(-delta.y(), start.y() - (bounds.min.y() + m)) || !clip(delta.y(), bounds.max.y() - m - start.y()))
+        return out;
+      const double f = from;
+      from = f + u0 * (to - f), to = f + u1 * (to - f);
+    }
     const double gap = to - from;
     const int samples = std::max(2, static_cast<int>(std::ceil(std::abs(gap) / options.across_spacing_mm)));
     const auto at = [&](double u) -> Vec2 { return (from + u * gap) * n + t * d; };
@@ -237,7 +271,7 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
       return p;
     };
     const auto record = [&](const Point& p, double u) {
-      if (!p.valid) return;
+      if (!p.valid || !judged(at(u))) return;
       const double env = std::min(p.ea, p.eb);
       // Under neither tool: a gap in a pass (stations off the part or on its edge), which no side step
       // closes: counted, not a ridge.

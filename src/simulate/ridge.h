@@ -22,6 +22,9 @@ struct RidgeOptions {
   /// Sections stay this far inside the stretch both passes cover (at most a quarter of its length): near
   /// a pass end the lowest cut of a cross section comes from poses beyond the end, which do not exist.
   double end_margin_mm = 0;
+  /// Only points at least this far inside the part's XY bounds are judged (negative: every point), as
+  /// `vcrf verify --simulate` judges the scallop Ro + Ri inside the part.
+  double edge_margin_mm = -1;
   /// Each local maximum of the sections' ridge (at least half the target, or half the largest) is
   /// refined between its neighbours until sections this close (0: not refined): a ridge peaking between
   /// the sections would otherwise be missed.

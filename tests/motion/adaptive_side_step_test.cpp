@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "vcrf/bezier_patch.h"
+#include "vcrf/error.h"
 #include "vcrf/motion.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
@@ -88,6 +89,42 @@ TEST(AdaptiveSideStep, OnTheConvexSurfaceTheTargetHoldsWithFewerPassesThanAnyUni
   const Toolpath fewer = plan_motion(planner, part, kTorus, uniform, {}, &uniform_report);
   ASSERT_EQ(uniform_report.passes, report.passes - 1);
   EXPECT_GT(simulated_ridge(fewer, patch, lo, hi, 63, 71), scallop.target_mm);
+}
+
+// Several planners (the paper and the curvature-matched orientation, as --orientation widest-strip):
+// the plan kept is the one with the fewest passes, identical to that planner's own plan, and what each
+// reached is reported in the planners' order.
+TEST(AdaptiveSideStep, OfSeveralPlannersThePlanWithTheFewestPassesIsKept) {
+  const BezierPatch patch = paper_surface("concave");
+  const PatchSurface part(patch, 1.0);
+  const Planner paper(part, kTorus);
+  PlanOptions matched_options;
+  matched_options.orientation.policy = OrientationPolicy::CurvatureMatched;
+  const Planner matched(part, kTorus, matched_options);
+  MotionOptions motion;
+  motion.boundary = rectangle(40, 100, 60, 74);
+  ScallopOptions scallop;
+  scallop.target_mm = 0.01;
+  scallop.section_spacing_mm = 3;
+  ScallopReport alone_paper, alone_matched, kept;
+  const Toolpath by_paper = plan_motion_for_scallop(paper, part, kTorus, motion, scallop, {}, nullptr, &alone_paper);
+  const Toolpath by_matched = plan_motion_for_scallop(matched, part, kTorus, motion, scallop, {}, nullptr, &alone_matched);
+  std::vector<ScallopCandidate> candidates;
+  const Toolpath path = plan_motion_for_scallop(std::vector<const Planner*>{&paper, &matched}, part, kTorus, motion,
+                                                scallop, {}, nullptr, &kept, &candidates);
+  ASSERT_EQ(candidates.size(), 2u);
+  EXPECT_EQ(candidates[0].passes, alone_paper.passes);
+  EXPECT_EQ(candidates[1].passes, alone_matched.passes);
+  EXPECT_DOUBLE_EQ(candidates[1].cutting_length_mm, alone_matched.cutting_length_mm);
+  EXPECT_EQ(kept.passes, std::min(alone_paper.passes, alone_matched.passes));
+  // On the concave surface the curvature-matched orientation needs fewer passes at 0.01 mm.
+  EXPECT_LT(alone_matched.passes, alone_paper.passes);
+  EXPECT_EQ(kept.planner, 1);
+  const Toolpath& expected = kept.planner == 1 ? by_matched : by_paper;
+  ASSERT_EQ(path.positions.size(), expected.positions.size());
+  for (std::size_t k = 0; k < path.positions.size(); ++k)
+    EXPECT_EQ(path.positions[k].tip, expected.positions[k].tip) << k;
+  EXPECT_THROW((void)plan_motion_for_scallop(std::vector<const Planner*>{}, part, kTorus, motion, scallop), InputError);
 }
 
 }  // namespace
