@@ -72,6 +72,10 @@ void print_scallop(const ScallopReport& s, double target_mm, const std::vector<S
                 s.last_strip_mm);
   else if (!s.target_held)
     std::printf("  not held       some pair leaves more than the target even at the smallest side step\n");
+  for (std::size_t k = 0; k < s.ridges_mm.size() && k + 1 < s.offsets_mm.size(); ++k)
+    if (s.ridges_mm[k] > target_mm)
+      std::printf("  over target    passes %zu and %zu (lines at %.2f and %.2f mm across): ridge %.4f mm\n", k, k + 1,
+                  s.offsets_mm[k], s.offsets_mm[k + 1], s.ridges_mm[k]);
   std::string steps;
   char buf[32];
   for (std::size_t k = 1; k < s.offsets_mm.size(); ++k) {

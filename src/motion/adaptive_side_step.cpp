@@ -107,7 +107,7 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
   const double target = s.target_mm;
   if (upper <= s.min_side_step_mm) {  // no room for a search: the far edge, a hair away
     Trial t = placer.trial(previous, a_previous, upper, number, target);
-    if (!t.ridge.holds(target)) held = false;
+    if (t.usable() && !t.ridge.holds(target)) held = false;  // (one that cuts nothing ends the passes)
     return t;
   }
   std::optional<Trial> ok, fail;
@@ -127,13 +127,20 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
         // The target is out of reach here whatever the step: the ridge at the smallest step is left by
         // something else (a pass's own profile, a blended stretch). Say so, and place the pass as far as
         // keeps the side step's own share within the target on top of that.
-        held = false;
+        // (The ridge need not grow with the step near a part's edge: the pass placed so may still hold
+        // the target, and then it is held.)
         Trial smallest = placer.trial(previous, a_previous, s.min_side_step_mm, number, target);
-        if (!smallest.usable() || !std::isfinite(smallest.ridge.max_mm)) return smallest;
+        if (!smallest.usable()) return smallest;  // nothing further cuts: the passes end
+        if (!std::isfinite(smallest.ridge.max_mm)) {
+          held = false;
+          return smallest;
+        }
         ScallopOptions relaxed = s;
         relaxed.target_mm = smallest.ridge.max_mm + s.target_mm;
         bool ignored = true;
-        return next_pass(placer, previous, a_previous, guess, upper, number, relaxed, ignored);
+        Trial placed = next_pass(placer, previous, a_previous, guess, upper, number, relaxed, ignored);
+        if (!placed.ridge.holds(target)) held = false;
+        return placed;
       }
       t = placer.trial(previous, a_previous, smaller, number, target);
     }

@@ -28,6 +28,9 @@ constexpr double kCrestToleranceMm = 1e-4;       // bisection of a crossing of t
 /// Local maxima of the sections' ridge at or above this fraction of the target (or of the largest, with
 /// no target) are refined between the sections.
 constexpr double kRefineFraction = 0.5;
+/// Across a section, the highest local maxima of the sampled heights refined, and to what.
+constexpr std::size_t kPeaksRefinedAcross = 2;
+constexpr double kPeakToleranceMm = 0.01;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 simulate::Pose pose_at(const std::vector<ToolPosition>& run, double sigma, double ri) {
@@ -270,24 +273,27 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
       p.eb = envelope_z(b, cutter, xy, options.sub_steps, scratch);
       return p;
     };
+    // The height left at a point (-inf where it is not judged or under neither tool).
     const auto record = [&](const Point& p, double u) {
-      if (!p.valid || !judged(at(u))) return;
+      if (!p.valid || !judged(at(u))) return -kInf;
       const double env = std::min(p.ea, p.eb);
       // Under neither tool: a gap in a pass (stations off the part or on its edge), which no side step
       // closes: counted, not a ridge.
       if (!std::isfinite(env)) {
         ++out.uncut;
-        return;
+        return -kInf;
       }
       const double h = env - p.surface;
       if (h > out.ridge) out.ridge = h, out.where = at(u);
+      return h;
     };
+    std::vector<std::pair<double, double>> heights;  // (u, h) of the samples across
     Point previous;
     double previous_u = 0;
     for (int k = 0; k <= samples; ++k) {
       const double u = static_cast<double>(k) / samples;
       const Point p = evaluate(u);
-      record(p, u);
+      heights.emplace_back(u, record(p, u));
       const bool both = p.valid && previous.valid && std::isfinite(p.ea) && std::isfinite(p.eb) &&
                         std::isfinite(previous.ea) && std::isfinite(previous.eb);
       if (k > 0 && both && (previous.ea - previous.eb) * (p.ea - p.eb) < 0) {
@@ -303,6 +309,32 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
         }
       }
       previous = p, previous_u = u;
+    }
+    // Between the samples the height can peak higher than at any of them, and sharply: under one pass
+    // the envelope is the lowest of many poses, with a kink where the lowest changes (measured: 0.0098
+    // at the samples, 0.0105 mm 0.2 mm from them, on the saddle). The two highest local maxima are
+    // refined, the best of each and the points half as far on either side kept, to kPeakToleranceMm.
+    if (options.target_mm > 0 && out.ridge > options.target_mm) return out;  // the section fails already
+    std::vector<std::size_t> peaks;
+    for (std::size_t k = 0; k < heights.size(); ++k) {
+      const double h = heights[k].second;
+      if (h == -kInf || (k > 0 && heights[k - 1].second > h) || (k + 1 < heights.size() && heights[k + 1].second >= h))
+        continue;
+      peaks.push_back(k);
+    }
+    std::sort(peaks.begin(), peaks.end(), [&](std::size_t i, std::size_t j) { return heights[i].second > heights[j].second; });
+    if (peaks.size() > kPeaksRefinedAcross) peaks.resize(kPeaksRefinedAcross);
+    const double du = 1.0 / samples;
+    for (const std::size_t k : peaks) {
+      double centre = heights[k].first, best = heights[k].second;
+      double w = du / 2;
+      for (int it = 0; it < kMaxBisectionSteps && w * std::abs(gap) >= kPeakToleranceMm; ++it, w /= 2) {
+        const double c = centre;
+        for (const double u : {c - w, c + w}) {
+          if (u < 0 || u > 1) continue;
+          if (const double h = record(evaluate(u), u); h > best) best = h, centre = u;
+        }
+      }
     }
     return out;
   };

@@ -174,5 +174,25 @@ TEST(Ridge, RefinementStopsWhereTheTargetDecides) {
   EXPECT_THROW((void)estimate_ridge(pass_on_plane(0, 0), pass_on_plane(16, 0), Vec2(1, 0), part, kTorus, options), InputError);
 }
 
+/// A peak between the samples across that is no crossing of the two passes' envelopes: pass a is two
+/// runs 16 mm apart (a vertical torus on a plane leaves the insert arc's 0.1425 mm between them), pass
+/// b 13 mm beyond (flat bottoms overlapping: nothing). Samples 3 mm apart across land beside the peak
+/// (0 and 0.0075 mm at x = 6 and 9); the highest local maximum is refined to the closed form.
+TEST(Ridge, APeakAcrossBetweenTheSamplesIsRefined) {
+  const PatchSurface part(plane(), 1.0);
+  PassSweep a = pass_on_plane(0, 0);
+  a.push_back(pass_on_plane(16, 0)[0]);
+  RidgeOptions options;
+  options.end_margin_mm = 8;
+  options.across_spacing_mm = 3;
+  const RidgeReport r = estimate_ridge(a, pass_on_plane(29, 0), Vec2(1, 0), part, kTorus, options);
+  const double half = 16.0 / 2 - kRo;
+  const double expected = kRi - std::sqrt(kRi * kRi - half * half);
+  // Refined to 0.01 mm across where the arcs meet at a kink (slope 0.22): within 0.0025 mm.
+  EXPECT_NEAR(r.max_mm, expected, 0.0025);
+  EXPECT_LE(r.max_mm, expected + 1e-9);
+  EXPECT_NEAR(r.where.x(), 8, 0.02);
+}
+
 }  // namespace
 }  // namespace vcrf
