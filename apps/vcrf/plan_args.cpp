@@ -80,6 +80,9 @@ void add_motion_options(po::options_description& desc, PlanArgs& a) {
        "--scallop: the ridge is measured on cross sections this far apart along each pass, mm")
       ("scallop-refine", po::value(&a.scallop.refine_spacing_mm)->default_value(a.scallop.refine_spacing_mm, "0.25"),
        "--scallop: each peak of the ridge over the sections is refined until sections this close, mm (0: none)")
+      ("scallop-edge-margin", po::value(&a.scallop.edge_margin_mm)->default_value(a.scallop.edge_margin_mm, "Ro + Ri"),
+       "--scallop: the ridge is judged this far inside the part's XY bounds and beyond, mm (as vcrf verify --simulate "
+       "judges the scallop; 0: up to the part's edges)")
       ("scallop-step-tolerance", po::value(&a.scallop.step_tolerance_mm)->default_value(a.scallop.step_tolerance_mm, "0.1"),
        "--scallop: each side step is found to within this, mm");
 }
@@ -87,6 +90,8 @@ void add_motion_options(po::options_description& desc, PlanArgs& a) {
 MotionOptions resolve_motion(const po::variables_map& vm, PlanArgs& a) {
   (void)resolve_footprint(vm, a, true, Box3{});  // settles the planner's options and checks the steps
   MotionOptions m = a.motion;
+  if (!vm["scallop-edge-margin"].defaulted() && !(a.scallop.edge_margin_mm >= 0))
+    throw InputError("--scallop-edge-margin must be a non-negative number of mm");
   m.side_step_mm = a.footprint.side_step;
   m.forward_step_mm = a.footprint.forward_step;
   m.zigzag = a.footprint.zigzag;

@@ -12,6 +12,10 @@ strip='40,60;100,60;100,74;40,74'
 "$VCRF" plan --surface concave --scallop 0.02 --scallop-sections 3 --boundary "$strip" -o "$work/s.json" > "$work/plan.txt"
 grep -q "scallop        target 0.02 mm" "$work/plan.txt" || fail "no scallop summary line"
 grep -q "cutting length" "$work/plan.txt" || fail "no cutting length line"
+# --scallop without --orientation plans with curvature-matched and paper and keeps the fewer passes.
+grep -q "orientations   curvature-matched: [0-9]* passes" "$work/plan.txt" || fail "no orientations line"
+grep -q "paper: [0-9]* passes" "$work/plan.txt" || fail "no paper candidate line"
+[ "$(grep -c '<- kept' "$work/plan.txt")" = 1 ] || fail "not exactly one orientation kept"
 python3 - "$work/s.json" <<'PY'
 import json, sys
 p = json.load(open(sys.argv[1]))["provenance"]["options"]
@@ -19,6 +23,8 @@ passes, ridge = int(p["scallop.passes"]), float(p["scallop.ridge_max_mm"])
 assert passes >= 3, passes
 assert 0 < ridge <= 0.02, ridge
 assert float(p["scallop.cutting_length_mm"]) > passes * 10
+assert p["orientation"] == "widest-strip", p["orientation"]
+assert p["scallop.orientation"] in ("curvature-matched", "paper"), p["scallop.orientation"]
 offsets = [float(a) for a in p["scallop.pass_offsets_mm"].split()]
 assert len(offsets) == passes and abs(offsets[0] - 40) < 1e-3 and abs(offsets[-1] - 100) < 1e-3, offsets
 # The last pass's own strip (no pass after it) may leave more than the target: the plan reports it
@@ -38,7 +44,8 @@ set -e
 [ "$rc" = 1 ] || fail "a scallop target not held should exit 1, got $rc"
 grep -q "scallop target 0.002 mm: FAILED" "$work/tight.txt" || fail "no FAILED scallop line"
 # Refusals: exit 2 with a message.
-for args in "--scallop 0.01 --side-step 5" "--scallop -1" "--scallop 0.01 --positions-only"; do
+for args in "--scallop 0.01 --side-step 5" "--scallop -1" "--scallop 0.01 --positions-only" "--orientation widest-strip" \
+            "--scallop 0.01 --scallop-refine -1" "--scallop 0.01 --scallop-edge-margin -1"; do
   set +e
   "$VCRF" plan --surface concave $args -o "$work/bad.json" > /dev/null 2> "$work/err.txt"
   rc=$?
