@@ -74,7 +74,7 @@ void print_scallop(const ScallopReport& s, double target_mm, const std::vector<S
     std::printf("  not held       some pair leaves more than the target even at the smallest side step\n");
   for (std::size_t k = 0; k < s.ridges_mm.size() && k + 1 < s.offsets_mm.size(); ++k)
     if (s.ridges_mm[k] > target_mm)
-      std::printf("  over target    passes %zu and %zu (lines at %.2f and %.2f mm across): ridge %.4f mm\n", k, k + 1,
+      std::printf("  over target    passes %zu and %zu (lines at %.2f and %.2f mm across): ridge at least %.4f mm\n", k, k + 1,
                   s.offsets_mm[k], s.offsets_mm[k + 1], s.ridges_mm[k]);
   std::string steps;
   char buf[32];
@@ -84,9 +84,12 @@ void print_scallop(const ScallopReport& s, double target_mm, const std::vector<S
   }
   std::printf("  side steps     %s mm\n", steps.empty() ? "(one pass)" : steps.c_str());
   for (std::size_t k = 0; k < candidates.size(); ++k)
-    std::printf("  %-14s %s: %d passes, %.1f mm of cut%s%s\n", k == 0 ? "orientations" : "", names.at(k).c_str(),
-                candidates[k].passes, candidates[k].cutting_length_mm, candidates[k].target_held ? "" : " (not held)",
-                static_cast<int>(k) == s.planner ? "  <- kept" : "");
+    if (!candidates[k].planned)
+      std::printf("  %-14s %s: refused the part\n", k == 0 ? "orientations" : "", names.at(k).c_str());
+    else
+      std::printf("  %-14s %s: %d passes, %.1f mm of cut%s%s\n", k == 0 ? "orientations" : "", names.at(k).c_str(),
+                  candidates[k].passes, candidates[k].cutting_length_mm, candidates[k].target_held ? "" : " (not held)",
+                  static_cast<int>(k) == s.planner ? "  <- kept" : "");
 }
 
 void print_summary(const Toolpath& path, const std::string& surface, const Cutter& cutter, double seconds,
@@ -259,7 +262,8 @@ int run_plan(const std::vector<std::string>& args) {
   const bool scallop = vm.count("scallop") > 0;
   if (scallop && positions_only) throw InputError("--scallop plans motion: it does not go with --positions-only");
   ScallopReport scallop_report;
-  // --orientation widest-strip: the paper orientation as the second choice of every pass.
+  // --orientation widest-strip: the whole part planned again with the paper orientation, the better
+  // plan kept (plan_motion_for_scallop with several planners).
   PlanOptions paper_options = plan_args.options;
   paper_options.orientation.policy = OrientationPolicy::Paper;
   std::unique_ptr<Planner> paper_planner =

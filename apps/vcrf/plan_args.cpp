@@ -149,8 +149,9 @@ void add_plan_options(po::options_description& desc, PlanArgs& a) {
       ("orientation", po::value(&a.orientation)->default_value(a.orientation),
        "plane the tool tilts in: paper (vertical drop, the vertical plane through P), across-feed (leant across "
        "the passes: the second contact lands across the feed) or curvature-matched (leant along the passes, "
-       "rolled until the tool's cross-feed curvature matches the surface's) or, with --scallop, widest-strip (each "
-       "pass planned with curvature-matched and paper, the wider step kept: the default of --scallop); docs/scallop.md")
+       "rolled until the tool's cross-feed curvature matches the surface's) or, with vcrf plan --scallop, widest-strip "
+       "(the part planned with curvature-matched and with paper, the plan that holds the target with fewer passes "
+       "kept: the default of --scallop); docs/scallop.md")
       ("starts", po::value(&opt.starts_per_search)->default_value(opt.starts_per_search),
        "lowest discrete local minima of the samples refined per search")
       ("mesh-model", po::value(&a.mesh_model)->default_value(a.mesh_model),
@@ -178,7 +179,7 @@ std::vector<FootprintPoint> resolve_footprint(const po::variables_map& vm, PlanA
   a.options.orientation.policy =
       a.widest_strip ? OrientationPolicy::CurvatureMatched : orientation_from_string(a.orientation);
   if (a.orientation == kWidestStrip && !(a.scallop.target_mm > 0))
-    throw InputError("--orientation widest-strip chooses the orientation pass by pass for --scallop: give --scallop H");
+    throw InputError("--orientation widest-strip chooses between whole scallop-driven plans: it needs vcrf plan --scallop H");
   if (a.strategy == "refined") a.options.strategy = PlanStrategy::Refined;
   else if (a.strategy == "full-grid") a.options.strategy = PlanStrategy::FullGrid;
   else throw InputError("unknown --strategy '" + a.strategy + "' (known: refined, full-grid)");

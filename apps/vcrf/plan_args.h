@@ -11,7 +11,8 @@
 
 namespace vcrf::cli {
 
-/// The --orientation that picks, pass by pass, the wider of curvature-matched and paper (with --scallop).
+/// The --orientation that plans the part with curvature-matched and with paper and keeps the better plan
+/// (vcrf plan --scallop only).
 inline constexpr const char* kWidestStrip = "widest-strip";
 
 struct PlanArgs {
@@ -22,8 +23,8 @@ struct PlanArgs {
   std::string pass_direction = "y";
   std::string strategy = "refined";
   std::string orientation = "paper";
-  /// --orientation widest-strip (or --scallop without --orientation): each pass planned with the
-  /// curvature-matched and the paper orientation, the wider kept (docs/scallop.md, "The widest strip").
+  /// --orientation widest-strip (or --scallop without --orientation): the part planned with the
+  /// curvature-matched and the paper orientation, the better plan kept (docs/scallop.md, "The widest strip").
   bool widest_strip = false;
   std::string mesh_model = "exact";
   int threads = 0;  ///< 0: one per CPU this process may run on

@@ -120,7 +120,9 @@ struct ScallopReport {
   bool target_held = true;
   double last_strip_mm = 0;        ///< the ridge inside the last pass's own strip, when it exceeds the target
   std::vector<double> offsets_mm;  ///< each pass line's offset across the passes (along n)
-  std::vector<double> ridges_mm;   ///< the largest ridge between pass k and k + 1
+  /// The largest ridge between pass k and k + 1. Over the target it is a lower bound: once a section
+  /// exceeds the target nothing more is refined (the answer is known).
+  std::vector<double> ridges_mm;
   int planner = 0;                 ///< with several planners: which one's plan this is (index)
 };
 
@@ -140,13 +142,15 @@ struct ScallopCandidate {
   int passes = 0;
   double cutting_length_mm = 0;
   bool target_held = true;
+  bool planned = true;  ///< false: this planner refused the part (InputError), another's plan was kept
 };
 
 /// As above, planned with each of several planners (e.g. one per orientation policy, docs/scallop.md
-/// "The widest strip"), the plan with the fewest passes kept (then one that holds the target, then the
-/// shorter cutting length, then the planner given first); scallop_report->planner says which, and
-/// `candidates` (if given) what each reached, in the planners' order.
-/// @throw InputError as above, or for no planner.
+/// "The widest strip"), the plan kept is one that holds the target, then the one with the fewest passes,
+/// then the shorter cutting length, then the planner given first; scallop_report->planner says which,
+/// and `candidates` (if given) what each reached, in the planners' order. A planner that refuses the
+/// part (InputError) is passed over.
+/// @throw InputError for no planner, or the first planner's refusal when every one refuses.
 [[nodiscard]] Toolpath plan_motion_for_scallop(const std::vector<const Planner*>& planners, const PartSurface& part,
                                                const Cutter& cutter, const MotionOptions& options,
                                                const ScallopOptions& scallop, const PlanExecution& run = {},

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <exception>
 #include <optional>
 #include <tuple>
 
@@ -29,6 +30,7 @@ struct Trial {
   double step = 0;  ///< from the previous pass's line
   RefinedPasses pass;
   RidgeReport ridge;
+  bool own_strip = false;  ///< the pass is on the far edge's line: its own strip was judged too
   [[nodiscard]] bool usable() const { return !pass.segments.empty(); }
 };
 
@@ -76,11 +78,18 @@ class PassPlacer {
       t.ridge.max_mm = std::numeric_limits<double>::infinity();
       return t;
     }
+    t.own_strip = own_strip && a_previous + step >= last_line_ - kSameLineMm;  // nothing after it cuts its strip
+    t.ridge = judge(previous, t, target_mm);
+    return t;
+  }
+
+  /// The ridge between `previous` and the trial's pass, judged against `target_mm` (what is refined
+  /// depends on the target: a trial placed for a relaxed target is judged again for the real one).
+  [[nodiscard]] RidgeReport judge(const RefinedPasses& previous, const Trial& t, double target_mm) const {
     RidgeOptions ridge = ridge_;
     ridge.target_mm = target_mm;
-    ridge.b_is_last = own_strip && a_previous + step >= last_line_ - kSameLineMm;  // nothing after it cuts its strip
-    t.ridge = estimate_ridge(previous.segments, t.pass.segments, frame_.n, part_, cutter_, ridge, earlier_);
-    return t;
+    ridge.b_is_last = t.own_strip;
+    return estimate_ridge(previous.segments, t.pass.segments, frame_.n, part_, cutter_, ridge, earlier_);
   }
 
   [[nodiscard]] int tried() const { return tried_; }
@@ -130,7 +139,10 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
         // (The ridge need not grow with the step near a part's edge: the pass placed so may still hold
         // the target, and then it is held.)
         Trial smallest = placer.trial(previous, a_previous, s.min_side_step_mm, number, target);
-        if (!smallest.usable()) return smallest;  // nothing further cuts: the passes end
+        if (!smallest.usable()) {  // nothing further cuts: the passes end (short of a pass that cut and failed)
+          if (fail->usable()) held = false;
+          return smallest;
+        }
         if (!std::isfinite(smallest.ridge.max_mm)) {
           held = false;
           return smallest;
@@ -139,6 +151,7 @@ Trial next_pass(PassPlacer& placer, const RefinedPasses& previous, double a_prev
         relaxed.target_mm = smallest.ridge.max_mm + s.target_mm;
         bool ignored = true;
         Trial placed = next_pass(placer, previous, a_previous, guess, upper, number, relaxed, ignored);
+        if (placed.usable()) placed.ridge = placer.judge(previous, placed, target);
         if (!placed.ridge.holds(target)) held = false;
         return placed;
       }
@@ -283,19 +296,30 @@ Toolpath plan_motion_for_scallop(const std::vector<const Planner*>& planners, co
   std::optional<Toolpath> best;
   MotionReport best_motion;
   ScallopReport best_scallop;
+  std::exception_ptr first_error;
   if (candidates) candidates->clear();
   for (std::size_t k = 0; k < planners.size(); ++k) {
     MotionReport motion;
     ScallopReport s;
-    Toolpath path = plan_motion_for_scallop(*planners[k], part, cutter, options, scallop, run, &motion, &s);
-    if (candidates) candidates->push_back({s.passes, s.cutting_length_mm, s.target_held});
-    // Fewer passes; then one that holds the target; then the shorter cut; then the planner given first.
-    const auto rank = [](const ScallopReport& r) { return std::tuple(-r.passes, r.target_held, -r.cutting_length_mm); };
+    std::optional<Toolpath> path;
+    try {
+      path = plan_motion_for_scallop(*planners[k], part, cutter, options, scallop, run, &motion, &s);
+    } catch (const InputError&) {
+      // This planner cannot plan the part (e.g. no segment at its first edge in its orientation):
+      // another may; the first refusal is the answer when none can.
+      if (!first_error) first_error = std::current_exception();
+      if (candidates) candidates->push_back({0, 0, false, false});
+      continue;
+    }
+    if (candidates) candidates->push_back({s.passes, s.cutting_length_mm, s.target_held, true});
+    // One that holds the target; then fewer passes; then the shorter cut; then the planner given first.
+    const auto rank = [](const ScallopReport& r) { return std::tuple(r.target_held, -r.passes, -r.cutting_length_mm); };
     if (!best || rank(s) > rank(best_scallop)) {
       best = std::move(path), best_motion = std::move(motion), best_scallop = std::move(s);
       best_scallop.planner = static_cast<int>(k);
     }
   }
+  if (!best) std::rethrow_exception(first_error);
   if (report) *report = std::move(best_motion);
   if (scallop_report) *scallop_report = std::move(best_scallop);
   return std::move(*best);

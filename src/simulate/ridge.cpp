@@ -31,6 +31,9 @@ constexpr double kRefineFraction = 0.5;
 /// Across a section, the highest local maxima of the sampled heights refined, and to what.
 constexpr std::size_t kPeaksRefinedAcross = 2;
 constexpr double kPeakToleranceMm = 0.01;
+/// The judged box is this much larger, so that its edge (the first section, a clipped section's ends)
+/// is inside it whatever the rounding.
+constexpr double kEdgeSlackMm = 1e-9;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 simulate::Pose pose_at(const std::vector<ToolPosition>& run, double sigma, double ri) {
@@ -204,8 +207,9 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
                                                           : evenly_spaced(t_lo, t_hi, options.section_spacing_mm);
   const auto judged = [&](const Vec2& xy) {
     const double m = options.edge_margin_mm;
-    return m < 0 || (xy.x() >= bounds.min.x() + m && xy.x() <= bounds.max.x() - m && xy.y() >= bounds.min.y() + m &&
-                     xy.y() <= bounds.max.y() - m);
+    const double e = kEdgeSlackMm;  // a point on the box's edge by rounding is inside
+    return m < 0 || (xy.x() >= bounds.min.x() + m - e && xy.x() <= bounds.max.x() - m + e &&
+                     xy.y() >= bounds.min.y() + m - e && xy.y() <= bounds.max.y() - m + e);
   };
   // Across each section the passes touch the part at their contacts, not on their footprint lines: the
   // pair judges from pass a's contact nearest the passes before it to pass b's contact nearest a (the
@@ -242,8 +246,12 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
       const Vec2 start = from * n + t * d, delta = (to - from) * n;
       const double m = options.edge_margin_mm;
       double u0 = 0, u1 = 1;
-      const auto clip = [&](double p, double q) {  // keeps p u <= q
-        if (p == 0) return q >= 0;
+      // Keeps p u <= q + kEdgeSlackMm. A side parallel to the section within rounding (passes along y
+      // have n = (1, -6e-17)) is decided by q alone: q / p there is rounding over rounding, and it
+      // dropped the section on the box's edge.
+      const auto clip = [&](double p, double q) {
+        q += kEdgeSlackMm;
+        if (std::abs(p) <= 1e-12 * std::abs(to - from)) return q >= 0;
         const double r = q / p;
         if (p < 0) u0 = std::max(u0, r);
         else u1 = std::min(u1, r);

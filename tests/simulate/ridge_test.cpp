@@ -194,5 +194,31 @@ TEST(Ridge, APeakAcrossBetweenTheSamplesIsRefined) {
   EXPECT_NEAR(r.where.x(), 8, 0.02);
 }
 
+/// Only points Ro + Ri (here 10 mm) inside the part's XY bounds are judged, the box's edge included,
+/// also when the direction across is (1, 0) only to rounding, as the raster's frame gives it for passes
+/// along y. Pass b runs away from a towards -y, so the ridge is largest on the box's edge y = 8.
+TEST(Ridge, TheJudgedBoxEdgeIsASectionWhateverTheRounding) {
+  const PatchSurface part(plane(), 1.0);  // y from -2 to 40
+  PassSweep b = pass_on_plane(14, 0);
+  for (ToolPosition& p : b[0]) {
+    const double shift = 0.1 * (30 - p.footprint.y());
+    p.footprint.x() += shift, p.tip.x() += shift, p.p1->x() += shift;
+  }
+  for (const Vec2& across : {Vec2(1, 0), Vec2(1, -6.123233995736766e-17)}) {
+    RidgeOptions options;
+    options.edge_margin_mm = 10;
+    const RidgeReport r = estimate_ridge(pass_on_plane(0, 0), b, across, part, kTorus, options);
+    EXPECT_NEAR(r.where.y(), 8, 1e-6) << across.y();
+    // Between the insert arcs of straight passes 16.2 mm apart (the section's width there) and as far
+    // apart as the lines are at right angles to b (16.2 cos(atan 0.1)).
+    const auto arc = [](double step) {
+      const double half = step / 2 - kRo;
+      return kRi - std::sqrt(kRi * kRi - half * half);
+    };
+    EXPECT_LE(r.max_mm, arc(16.2)) << across.y();
+    EXPECT_GE(r.max_mm, arc(16.2 / std::sqrt(1.01))) << across.y();
+  }
+}
+
 }  // namespace
 }  // namespace vcrf
