@@ -184,8 +184,8 @@ void ScallopOptions::validate() const {
     throw InputError("the largest side step must be a non-negative number of mm (0: the tool's width)");
   if (!positive(section_spacing_mm)) throw InputError("the ridge's section spacing must be a positive number of mm");
   if (!positive(across_spacing_mm)) throw InputError("the ridge's spacing across must be a positive number of mm");
-  if (!(refine_spacing_mm >= 0) || !std::isfinite(refine_spacing_mm))
-    throw InputError("the ridge's refinement spacing must be a non-negative number of mm");
+  if (!(refine_spacing_mm == 0 || refine_spacing_mm >= 1e-3) || !std::isfinite(refine_spacing_mm))
+    throw InputError("the ridge's refinement spacing must be 0 (none) or at least 0.001 mm");
   if (!(end_margin_mm >= 0) || !std::isfinite(end_margin_mm))
     throw InputError("the ridge's end margin must be a non-negative number of mm");
   if (!std::isfinite(edge_margin_mm)) throw InputError("the ridge's edge margin must be a finite number of mm");

@@ -28,6 +28,8 @@ constexpr double kCrestToleranceMm = 1e-4;       // bisection of a crossing of t
 /// Local maxima of the sections' ridge at or above this fraction of the target (or of the largest, with
 /// no target) are refined between the sections.
 constexpr double kRefineFraction = 0.5;
+/// The finest refinement along the passes accepted.
+constexpr double kFinestRefineMm = 1e-3;
 /// Across a section, the highest local maxima of the sampled heights refined, and to what.
 constexpr std::size_t kPeaksRefinedAcross = 2;
 constexpr double kPeakToleranceMm = 0.01;
@@ -92,8 +94,9 @@ void RidgeOptions::validate() const {
   if (!(end_margin_mm >= 0) || !std::isfinite(end_margin_mm))
     throw InputError("ridge: the end margin must be a non-negative number of mm");
   if (sub_steps < 1 || sub_steps > 64) throw InputError("ridge: the sub-steps must be 1 to 64");
-  if (!(refine_spacing_mm >= 0) || !std::isfinite(refine_spacing_mm))
-    throw InputError("ridge: the refinement spacing must be a non-negative number of mm");
+  // (Finer than a micrometre the halving would run its 200 steps per peak: hours for a plan.)
+  if (!(refine_spacing_mm == 0 || refine_spacing_mm >= kFinestRefineMm) || !std::isfinite(refine_spacing_mm))
+    throw InputError("ridge: the refinement spacing must be 0 (none) or at least 0.001 mm");
   if (!(target_mm >= 0) || !std::isfinite(target_mm)) throw InputError("ridge: the target must be a non-negative number of mm");
   if (std::isnan(edge_margin_mm) || std::isinf(edge_margin_mm)) throw InputError("ridge: the edge margin must be a number of mm");
 }

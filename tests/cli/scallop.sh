@@ -45,7 +45,7 @@ set -e
 grep -q "scallop target 0.002 mm: FAILED" "$work/tight.txt" || fail "no FAILED scallop line"
 # Refusals: exit 2 with a message.
 for args in "--scallop 0.01 --side-step 5" "--scallop -1" "--scallop 0.01 --positions-only" "--orientation widest-strip" \
-            "--scallop 0.01 --scallop-refine -1" "--scallop 0.01 --scallop-edge-margin -1"; do
+            "--scallop 0.01 --scallop-refine -1" "--scallop 0.01 --scallop-refine 1e-300" "--scallop 0.01 --scallop-edge-margin -1"; do
   set +e
   "$VCRF" plan --surface concave $args -o "$work/bad.json" > /dev/null 2> "$work/err.txt"
   rc=$?
