@@ -38,13 +38,15 @@ std::vector<Vec2> rectangle(double x0, double x1, double y0, double y1) {
 
 std::vector<BaselineRow> baseline_rows() {
   return {
-      {"vertical", "(a) tool kept vertical, scallop-driven", BaselineMethod::AdaptiveSideStep, vertical(), ""},
-      {"today-adaptive", "(c) today's orientation, scallop-driven", BaselineMethod::AdaptiveSideStep, {}, ""},
+      {"vertical", "(a) tool kept vertical, scallop-driven", BaselineMethod::AdaptiveSideStep, vertical(), "", {}},
+      {"today-adaptive", "(c) today's orientation, scallop-driven", BaselineMethod::AdaptiveSideStep, {}, "", {}},
       {"today-uniform", "(b) today's orientation, best uniform step", BaselineMethod::BestUniformSideStep, {},
-       "today-adaptive"},
+       "today-adaptive", {}},
       {"matched-adaptive", "(c') curvature-matched orientation, scallop-driven", BaselineMethod::AdaptiveSideStep,
-       curvature_matched(), ""},
-      {"ball", "(d) ball-end mill R = Ro + Ri, closed form", BaselineMethod::BallClosedForm, {}, ""},
+       curvature_matched(), "", {}},
+      {"widest-adaptive", "(c*) widest strip of (c) and (c'), scallop-driven", BaselineMethod::AdaptiveSideStep,
+       curvature_matched(), "", {PlanOptions{}}},
+      {"ball", "(d) ball-end mill R = Ro + Ri, closed form", BaselineMethod::BallClosedForm, {}, "", {}},
   };
 }
 

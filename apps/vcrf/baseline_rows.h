@@ -29,6 +29,9 @@ struct BaselineRow {
   /// BestUniformSideStep: the search starts from the smallest inner step (not the first or the last) of
   /// this row's run on the same part and target, when it ran before; else from half the tool's width.
   std::string start_from;
+  /// AdaptiveSideStep: more planners' options; the part is planned with each (and with `plan`), the
+  /// better plan kept (plan_motion_for_scallop with several planners; 0 in "planner_kept" is `plan`'s).
+  std::vector<PlanOptions> alternatives;
 };
 
 /// Every row, in the order they run (a row that starts from another runs after it).

@@ -32,6 +32,9 @@ wall time of each:
   today-uniform   (b) today's orientation at the largest uniform side step that holds H (bracketed from
                       the scallop-driven run's smallest inner step, then bisected to --step-tolerance)
   today-adaptive  (c) today's orientation, scallop-driven side step (plan_motion_for_scallop)
+  matched-adaptive (c') the curvature-matched orientation, scallop-driven side step
+  widest-adaptive (c*) the part planned with curvature-matched and with paper, the better plan kept
+                      (vcrf plan --scallop's default, --orientation widest-strip)
   ball            (d) a ball-end mill of radius Ro + Ri, closed form with the cross-feed curvature
 Torus Ro 6.7, Ri 6. Parts: convex, concave, saddle (the paper's surfaces), concave-mesh (45,000 triangles),
 convex-strip. --quick: convex-strip, H 0.05, sections 8 mm (a smoke run of every row, under a minute).
@@ -128,8 +131,13 @@ nlohmann::json run_row(const BaselineRow& row, const BaselinePart& part, const P
   } else {
     const Planner planner(surface, torus, row.plan);
     if (row.method == BaselineMethod::AdaptiveSideStep) {
+      std::vector<std::unique_ptr<Planner>> others;
+      std::vector<const Planner*> planners{&planner};
+      for (const PlanOptions& o : row.alternatives)
+        planners.push_back(others.emplace_back(std::make_unique<Planner>(surface, torus, o)).get());
       ScallopReport r;
-      (void)plan_motion_for_scallop(planner, surface, torus, motion, scallop, run, nullptr, &r);
+      (void)plan_motion_for_scallop(planners, surface, torus, motion, scallop, run, nullptr, &r);
+      if (!row.alternatives.empty()) j["planner_kept"] = r.planner;
       j["passes"] = r.passes;
       j["cutting_length_mm"] = r.cutting_length_mm;
       j["held"] = r.target_held;
