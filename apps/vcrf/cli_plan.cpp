@@ -83,7 +83,7 @@ void print_scallop(const ScallopReport& s, double target_mm, const std::vector<S
     steps += buf;
   }
   std::printf("  side steps     %s mm\n", steps.empty() ? "(one pass)" : steps.c_str());
-  for (std::size_t k = 0; k < candidates.size(); ++k)
+  for (std::size_t k = 0; candidates.size() > 1 && k < candidates.size(); ++k)
     if (!candidates[k].planned)
       std::printf("  %-14s %s: refused the part\n", k == 0 ? "orientations" : "", names.at(k).c_str());
     else
@@ -292,7 +292,7 @@ int run_plan(const std::vector<std::string>& args) {
   print_post_outcome(post_outcome, "vcrf plan", !summary, std::cout, std::cerr);
   if (summary) print_summary(path, part.name(), cutter, seconds, resolve_thread_count(plan_args.threads), out,
                                            positions_only ? nullptr : &motion);
-  if (summary && scallop) print_scallop(scallop_report, plan_args.scallop.target_mm, planners.size() > 1 ? candidates : std::vector<ScallopCandidate>{}, names);
+  if (summary && scallop) print_scallop(scallop_report, plan_args.scallop.target_mm, candidates, names);
   if (summary)
     if (const auto* smooth = dynamic_cast<const SmoothedMeshSurface*>(surface.get()))
       std::printf("  mesh vs model  %.3g mm  (the mesh's largest deviation from its smooth model: contacts can stay off\n"

@@ -38,7 +38,7 @@ class PassPlacer {
  public:
   PassPlacer(const Planner& planner, const PartSurface& part, const Cutter& cutter, const MotionOptions& options,
              const ScallopOptions& scallop, const PlanExecution& run)
-      : planner_(&planner), part_(part), cutter_(cutter), options_(options), scallop_(scallop),
+      : planner_(planner), part_(part), cutter_(cutter), options_(options), scallop_(scallop),
         run_{run.threads, {}}, region_(part, options.boundary), frame_(options.raster_angle_deg) {
     ridge_.section_spacing_mm = scallop.section_spacing_mm;
     ridge_.across_spacing_mm = scallop.across_spacing_mm;
@@ -51,7 +51,6 @@ class PassPlacer {
 
   [[nodiscard]] AcrossExtent extent() const { return across_extent(region_, frame_); }
 
-
   /// The pass on the line at `a`, numbered `number`, planned, clipped and refined.
   RefinedPasses plan_pass(double a, int number) {
     ++tried_;
@@ -59,7 +58,7 @@ class PassPlacer {
     layout.stations = pass_stations(region_, options_, a, number);
     if (layout.stations.empty()) return {};
     layout.passes = 1;
-    return refine_passes(*planner_, region_, layout, options_, run_);
+    return refine_passes(planner_, region_, layout, options_, run_);
   }
 
   /// The far edge's line: a pass there is the last.
@@ -95,7 +94,7 @@ class PassPlacer {
   [[nodiscard]] int tried() const { return tried_; }
 
  private:
-  const Planner* planner_;
+  const Planner& planner_;
   const PartSurface& part_;
   const Cutter& cutter_;
   const MotionOptions& options_;

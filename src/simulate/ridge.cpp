@@ -85,6 +85,19 @@ double golden_lowest(const std::vector<ToolPosition>& run, const Cutter& cutter,
   return best;
 }
 
+/// Refines a local maximum at `centre` (its neighbours `w` away lower): the points half as far on
+/// either side are tried, the highest of the three kept, until `w` is below `finest` (at most
+/// kMaxBisectionSteps halvings); points outside [lo, hi] are not tried. `higher(x)` evaluates x and
+/// says whether it is higher than the best so far (and keeps it then).
+template <class Higher>
+void climb_peak(double centre, double w, double finest, double lo, double hi, Higher higher) {
+  for (int it = 0; it < kMaxBisectionSteps && w >= finest; ++it, w /= 2) {
+    const double c = centre;
+    for (const double x : {c - w, c + w})
+      if (x >= lo && x <= hi && higher(x)) centre = x;
+  }
+}
+
 }  // namespace
 
 void RidgeOptions::validate() const {
@@ -98,7 +111,7 @@ void RidgeOptions::validate() const {
   if (!(refine_spacing_mm == 0 || refine_spacing_mm >= kFinestRefineMm) || !std::isfinite(refine_spacing_mm))
     throw InputError("ridge: the refinement spacing must be 0 (none) or at least 0.001 mm");
   if (!(target_mm >= 0) || !std::isfinite(target_mm)) throw InputError("ridge: the target must be a non-negative number of mm");
-  if (std::isnan(edge_margin_mm) || std::isinf(edge_margin_mm)) throw InputError("ridge: the edge margin must be a number of mm");
+  if (!std::isfinite(edge_margin_mm)) throw InputError("ridge: the edge margin must be a number of mm");
 }
 
 namespace {
@@ -337,15 +350,13 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
     if (peaks.size() > kPeaksRefinedAcross) peaks.resize(kPeaksRefinedAcross);
     const double du = 1.0 / samples;
     for (const std::size_t k : peaks) {
-      double centre = heights[k].first, best = heights[k].second;
-      double w = du / 2;
-      for (int it = 0; it < kMaxBisectionSteps && w * std::abs(gap) >= kPeakToleranceMm; ++it, w /= 2) {
-        const double c = centre;
-        for (const double u : {c - w, c + w}) {
-          if (u < 0 || u > 1) continue;
-          if (const double h = record(evaluate(u), u); h > best) best = h, centre = u;
-        }
-      }
+      double best = heights[k].second;
+      climb_peak(heights[k].first, du / 2, kPeakToleranceMm / std::abs(gap), 0, 1, [&](double u) {
+        const double h = record(evaluate(u), u);
+        const bool higher = h > best;
+        if (higher) best = h;
+        return higher;
+      });
     }
     return out;
   };
@@ -376,17 +387,14 @@ RidgeReport estimate_ridge(const PassSweep& a, const PassSweep& b, const Vec2& a
   for_each_chunk(peaks.size(), threads, {}, make_scratch,
                  [&](std::vector<Sample>& scratch, std::size_t begin, std::size_t end) {
                    for (std::size_t k = begin; k < end; ++k) {
-                     double centre = sections[peaks[k]];
                      SectionResult best = results[peaks[k]];
-                     double w = spacing / 2;
-                     for (int it = 0; it < kMaxBisectionSteps && w >= options.refine_spacing_mm * (1 - 1e-9); ++it, w /= 2) {
-                       const double c = centre;
-                       for (const double t : {c - w, c + w}) {
-                         if (t < t_lo || t > t_hi) continue;
-                         const SectionResult r = section_ridge(t, scratch);
-                         if (r.ridge > best.ridge) best = r, centre = t;
-                       }
-                     }
+                     climb_peak(sections[peaks[k]], spacing / 2, options.refine_spacing_mm * (1 - 1e-9), t_lo, t_hi,
+                                [&](double t) {
+                                  const SectionResult r = section_ridge(t, scratch);
+                                  const bool higher = r.ridge > best.ridge;
+                                  if (higher) best = r;
+                                  return higher;
+                                });
                      refined[k] = best;
                    }
                  });
