@@ -84,11 +84,11 @@ add_library(vcrf_core
 )
 add_library(vcrf::core ALIAS vcrf_core)
 # The objects that instantiate CGAL (AABB trees, exact predicates): see VCRF_SANITIZE_CGAL_SOURCES.
-set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp sampling/shadow_index.cpp
+set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp
   verify/mesh_verifier.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
 vcrf_precompile(vcrf_core)
 if(VCRF_UNINSTRUMENTED_OPTIONS)  # their flags differ from the precompiled header's
-  set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp sampling/shadow_index.cpp
+  set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp
     verify/mesh_verifier.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_include_directories(vcrf_core

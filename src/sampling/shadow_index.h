@@ -1,8 +1,8 @@
-// Selects the samples in the tool's shadow: a CGAL AABB tree over the sample points, queried
-// with the vertical prism over a disk. CGAL stays behind this pimpl.
+// Selects the samples in the tool's shadow: a uniform grid of square cells over the samples' XY
+// bounds, the samples bucketed by cell (compressed rows), each bucket's coordinates stored
+// structure-of-arrays so the disk test runs over contiguous memory.
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include "vcrf/geometry.h"
@@ -13,17 +13,21 @@ namespace vcrf {
 class ShadowIndex {
  public:
   explicit ShadowIndex(const SampleSet& samples);
-  ~ShadowIndex();
-  ShadowIndex(const ShadowIndex&) = delete;
-  ShadowIndex& operator=(const ShadowIndex&) = delete;
 
-  /// Indices (ascending) of the samples whose horizontal distance from `centre` is at most `radius`.
+  /// The samples whose horizontal distance from `centre` is at most `radius`, in the index's fixed
+  /// order (cell row by cell row, ascending within a cell): the same query always gives the same list.
+  /// Does not allocate once `out` has the capacity.
   void samples_within(const Vec2& centre, double radius, std::vector<int>& out) const;
 
+  /// Bytes the index holds beyond the samples themselves.
+  [[nodiscard]] std::size_t memory_bytes() const;
+
  private:
-  struct Tree;
-  const SampleSet& samples_;
-  std::unique_ptr<Tree> tree_;
+  double x0_ = 0, y0_ = 0, inv_cell_ = 1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<int> row_start_;  // bucket starts, cell (i, j) at j * nx + i; one past the last at the end
+  std::vector<int> ids_;        // sample indices bucket by bucket
+  std::vector<double> xs_, ys_;  // their coordinates, in the same order
 };
 
 }  // namespace vcrf

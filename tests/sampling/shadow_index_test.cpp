@@ -1,6 +1,8 @@
-// The CGAL shadow index against brute force, and the discrete minima against their definition.
+// The shadow index against brute force, and the discrete minima against their definition.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "sampling/sample_neighbours.h"
@@ -21,11 +23,37 @@ TEST(ShadowIndex, SelectsExactlyTheSamplesABruteForceScanSelects) {
     const Vec2 c(xy(rng), xy(rng));
     const double r = radius(rng);
     index.samples_within(c, r, got);
+    std::vector<int> again;
+    index.samples_within(c, r, again);
+    ASSERT_EQ(got, again) << "the same query must give the same order";
     std::vector<int> want;
     for (int k = 0; k < s.size(); ++k)
-      if ((s.points[k].head<2>() - c).norm() <= r) want.push_back(k);
+      if ((s.points[k].head<2>() - c).squaredNorm() <= r * r) want.push_back(k);
+    std::sort(got.begin(), got.end());
     ASSERT_EQ(got, want) << "centre " << c.transpose() << " radius " << r;
   }
+}
+
+TEST(ShadowIndex, HandlesSamplesOnOneLineOrOnePointAndOutlyingSamples) {
+  SampleSet s;
+  for (int k = 0; k < 50; ++k) s.points.emplace_back(3.0, 0.1 * k, 0.0);  // a line along y
+  s.points.emplace_back(1e6, -1e6, 0.0);                                   // far outlier
+  s.spacing_mm = 1e-9;                                                     // a tiny spacing
+  const ShadowIndex index(s);
+  EXPECT_LT(index.memory_bytes(), 100u * 1000);  // bounded cells per sample, whatever the spacing
+  std::vector<int> got;
+  index.samples_within(Vec2(3.0, 1.0), 0.25, got);
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, (std::vector<int>{8, 9, 10, 11, 12}));
+  index.samples_within(Vec2(1e6, -1e6), 1e-3, got);
+  EXPECT_EQ(got, std::vector<int>{50});
+  index.samples_within(Vec2(NAN, 0), 5, got);
+  EXPECT_TRUE(got.empty());
+  SampleSet one;
+  one.points.emplace_back(1.0, 2.0, 3.0);
+  const ShadowIndex single(one);
+  single.samples_within(Vec2(1.0, 2.0), 0, got);
+  EXPECT_EQ(got, std::vector<int>{0});
 }
 
 TEST(DiscreteLocalMinima, AreLowerThanEveryNeighbourAndComeBestFirst) {
