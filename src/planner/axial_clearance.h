@@ -30,7 +30,8 @@ struct ToolFrame {
   /// touches s (-infinity where the axis-parallel ray through s misses the tool).
   [[nodiscard]] double touch(const Cutter& cutter, const Vec3& s) const {
     const Vec3 d = s - centre;
-    return touch_height(cutter, std::hypot(d.dot(u), d.dot(w)), d.dot(axis));
+    const double a = d.dot(u), b = d.dot(w);  // mm: no overflow, hypot's care costs 5 % of a plan
+    return touch_height(cutter, std::sqrt(a * a + b * b), d.dot(axis));
   }
 };
 
