@@ -10,7 +10,7 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get update
 apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev llvm-14 \
-  libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev \
+  libeigen3-dev libxsimd-dev libcgal-dev libgmp-dev libmpfr-dev \
   libboost-dev libboost-program-options-dev \
   nlohmann-json3-dev libassimp-dev assimp-testmodels python3 python3-matplotlib \
   libgtest-dev libgmock-dev libbenchmark-dev \

@@ -23,6 +23,9 @@ add_library(vcrf_core
   planner/body_clearance.cpp
   verify/body_check.cpp
   rays/circular_ray.cpp
+  rays/circular_ray_batch.cpp
+  rays/circular_ray_batch_sse2.cpp
+  rays/circular_ray_batch_avx2.cpp
   planner/local_search.cpp
   planner/surface_search.cpp
   planner/local_tilt_limit.cpp
@@ -87,6 +90,11 @@ add_library(vcrf::core ALIAS vcrf_core)
 set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp
   verify/mesh_verifier.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
 vcrf_precompile(vcrf_core)
+# The batch rays' AVX2 instance is compiled for AVX2 with FMA and called only where the CPU has them
+# (rays/circular_ray_batch.cpp); its flags differ from the precompiled header's.
+set_source_files_properties(rays/circular_ray_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma"
+  SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(rays/circular_ray_batch_sse2.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 if(VCRF_UNINSTRUMENTED_OPTIONS)  # their flags differ from the precompiled header's
   set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp
     verify/mesh_verifier.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
@@ -100,6 +108,9 @@ target_include_directories(vcrf_core
 target_link_libraries(vcrf_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json assimp::assimp vcrf_warnings)
+# xsimd's headers only: its CMake target also links xtl, which Debian's xsimd does not need.
+get_target_property(VCRF_XSIMD_INCLUDES xsimd INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(vcrf_core SYSTEM PRIVATE ${VCRF_XSIMD_INCLUDES})
 
 # STEP and IGES import through OpenCASCADE. Its headers are seen by part/cad_import.cpp alone (an object
 # library of its own, with OCCT's include directory as SYSTEM so that their warnings do not meet

@@ -18,6 +18,7 @@
 #include "planner/pose_interference.h"
 #include "planner/surface_search.h"
 #include "rays/circular_ray.h"
+#include "rays/circular_ray_batch.h"
 #include "rays/vertical_ray.h"
 #include "sampling/sample_neighbours.h"
 #include "sampling/shadow_index.h"
@@ -117,6 +118,7 @@ struct Planner::Workspace {
   std::vector<double> cost;         // cost of each of them
   std::vector<double> by_sample;    // cost indexed by sample, +infinity outside the selection
   std::vector<double> turn[2];      // each selected sample's circular-ray turn, positive and negative sense
+  std::vector<double> local[3];     // each selected sample in the pivot frame (x, y, s), for the batch rays
   std::vector<int> body_ids;        // samples within reach of the tool's body
   AxialTouchScratch touch;          // for the final touch on an exact surface (smooth models of meshes)
   PassMemory memory;                // the previous position of the pass being planned (warm starts)
@@ -696,22 +698,24 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   index.samples_within(frame.origin.head<2>(), 2 * cutter.ro + cutter.ri, work.ids);
   const double max_tilt = opt.max_tilt_deg * kDeg;
   const double reach_e = max_tilt < std::numbers::pi / 2 ? std::sqrt(2.0) * cutter.ri : kInf;
-  std::erase_if(work.ids, [&](int id) {
-    const Vec3 d = samples.points[id] - frame.origin;
-    return std::abs(d.dot(frame.a)) > cutter.ro + cutter.ri || d.dot(frame.e) > reach_e;
-  });
-  report.circular_samples = static_cast<int>(work.ids.size());
-  for (int k = 0; k < 2; ++k) work.turn[k].resize(work.ids.size());
-  for (size_t k = 0; k < work.ids.size(); ++k) {
-    const Vec3& s = samples.points[work.ids[k]];
-    double positive = kInf, negative = kInf;
-    if ((s - p.p).squaredNorm() >= exclusion_mm * exclusion_mm) {
-      const CircularRayHit hit = fire_circular_ray(cutter, frame.local(s));
-      positive = hit.positive <= max_tilt ? hit.positive : kInf;
-      negative = hit.negative <= max_tilt ? hit.negative : kInf;
-    }
-    work.turn[0][k] = positive, work.turn[1][k] = negative;
+  // One pass over the shadow: the samples within reach kept, in the pivot frame, structure-of-arrays.
+  for (auto& v : work.local) v.resize(work.ids.size());
+  std::size_t kept = 0;
+  for (const int id : work.ids) {
+    const PivotPoint l = frame.local(samples.points[id]);
+    if (std::abs(l.s) > cutter.ro + cutter.ri || l.x > reach_e) continue;
+    work.ids[kept] = id;
+    work.local[0][kept] = l.x, work.local[1][kept] = l.y, work.local[2][kept] = l.s;
+    ++kept;
   }
+  work.ids.resize(kept);
+  report.circular_samples = static_cast<int>(kept);
+  for (int k = 0; k < 2; ++k) work.turn[k].resize(kept);
+  fire_circular_rays(cutter, static_cast<int>(kept), work.local[0].data(), work.local[1].data(),
+                     work.local[2].data(), max_tilt, work.turn[0].data(), work.turn[1].data());
+  for (std::size_t k = 0; k < kept; ++k)  // none is fired this close to P
+    if ((samples.points[work.ids[k]] - p.p).squaredNorm() < exclusion_mm * exclusion_mm)
+      work.turn[0][k] = work.turn[1][k] = kInf;
   // Where the surface is smooth at P its limit is the closed form; the rays' own values near P carry an
   // error of order (P's position error) / r and only stand in where there is no closed form.
   const LocalTiltLimit known = smooth_at_p ? limit : flat_face_limit(cutter, lambda_p);

@@ -1,0 +1,71 @@
+// The vectorised circular rays against the scalar ray, point by point, on both cutters and over
+// every case the closed form distinguishes (inside the tool, circles that miss it, the torus's hits,
+// a bull-nose's flat faces, turns beyond the maximum), and every batch length about the lane width.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rays/circular_ray.h"
+#include "rays/circular_ray_batch.h"
+
+namespace vcrf {
+namespace {
+
+void expect_batch_matches_scalar(const Cutter& cutter, double max_turn, int n, unsigned seed,
+                                 RayInstructions instructions = RayInstructions::Best) {
+  std::mt19937 rng(seed);
+  const double reach = cutter.ro + cutter.ri;
+  std::uniform_real_distribution<double> coord(-2.2 * reach, 2.2 * reach);
+  std::vector<double> x(n), y(n), s(n), pos(n), neg(n);
+  for (int k = 0; k < n; ++k) x[k] = coord(rng), y[k] = coord(rng), s[k] = 0.6 * coord(rng);
+  if (n > 3) {  // exactly on the pivot plane, on the tool's axis, at the pivot itself
+    s[0] = 0, x[1] = -cutter.ro, s[1] = 0, x[2] = y[2] = s[2] = 0;
+  }
+  fire_circular_rays(cutter, n, x.data(), y.data(), s.data(), max_turn, pos.data(), neg.data(), instructions);
+  int finite = 0, inside = 0;
+  for (int k = 0; k < n; ++k) {
+    const CircularRayHit want = fire_circular_ray(cutter, PivotPoint{x[k], y[k], s[k]});
+    const double wp = want.positive <= max_turn ? want.positive : INFINITY;
+    const double wn = want.negative <= max_turn ? want.negative : INFINITY;
+    const auto same = [](double got, double expected) {
+      return std::isinf(expected) ? std::isinf(got) && got > 0 : std::abs(got - expected) <= 1e-12;
+    };
+    ASSERT_TRUE(same(pos[k], wp)) << "point " << k << " (" << x[k] << ", " << y[k] << ", " << s[k] << ") positive "
+                                  << pos[k] << " scalar " << wp;
+    ASSERT_TRUE(same(neg[k], wn)) << "point " << k << " (" << x[k] << ", " << y[k] << ", " << s[k] << ") negative "
+                                  << neg[k] << " scalar " << wn;
+    finite += std::isfinite(wp) && wp > 0;
+    inside += wp == 0;
+  }
+  if (n >= 1000) {  // the random points reach every case
+    EXPECT_GT(finite, n / 200);
+    EXPECT_GT(inside, n / 50);
+  }
+}
+
+TEST(CircularRayBatch, EqualsTheScalarRayOnATorusAndABullnose) {
+  for (const CutterKind kind : {CutterKind::Torus, CutterKind::Bullnose}) {
+    const Cutter cutter{kind, 6.7, 6.0};
+    expect_batch_matches_scalar(cutter, 2 * std::numbers::pi, 20000, 1);
+    expect_batch_matches_scalar(cutter, 30 * std::numbers::pi / 180, 20000, 2);  // turns beyond are +infinity
+  }
+  expect_batch_matches_scalar(Cutter{CutterKind::Bullnose, 6.7, 6.0}, 2 * std::numbers::pi, 20000, 4,
+                              RayInstructions::Sse2);  // the instance a CPU without AVX2 runs
+  expect_batch_matches_scalar(Cutter{CutterKind::Torus, 6.7, 6.0}, 1.0, 20000, 5, RayInstructions::Sse2);
+  const Cutter slim{CutterKind::Torus, 1.0, 4.0};  // Ri > Ro: the torus's hole closes
+  expect_batch_matches_scalar(slim, 2 * std::numbers::pi, 5000, 3);
+}
+
+TEST(CircularRayBatch, EveryBatchLengthAboutTheLaneWidth) {
+  const Cutter cutter{CutterKind::Bullnose, 5.0, 2.0};
+  for (int n = 0; n <= 19; ++n) expect_batch_matches_scalar(cutter, 2 * std::numbers::pi, n, 10 + n);
+  EXPECT_TRUE(std::string(circular_rays_instruction_set()) == "avx2+fma" ||
+              std::string(circular_rays_instruction_set()) == "sse2");
+}
+
+}  // namespace
+}  // namespace vcrf
