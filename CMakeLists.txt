@@ -22,7 +22,7 @@ else()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(xsimd 8 REQUIRED)  # the vectorised batch rays (src/rays/circular_ray_batch*)
+find_package(xsimd 8 REQUIRED)  # the vectorised batch rays (src/rays/ray_batch*)
 find_package(CGAL REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)

@@ -23,9 +23,9 @@ add_library(vcrf_core
   planner/body_clearance.cpp
   verify/body_check.cpp
   rays/circular_ray.cpp
-  rays/circular_ray_batch.cpp
-  rays/circular_ray_batch_sse2.cpp
-  rays/circular_ray_batch_avx2.cpp
+  rays/ray_batch.cpp
+  rays/ray_batch_sse2.cpp
+  rays/ray_batch_avx2.cpp
   planner/local_search.cpp
   planner/surface_search.cpp
   planner/local_tilt_limit.cpp
@@ -91,10 +91,10 @@ set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cp
   verify/mesh_verifier.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
 vcrf_precompile(vcrf_core)
 # The batch rays' AVX2 instance is compiled for AVX2 with FMA and called only where the CPU has them
-# (rays/circular_ray_batch.cpp); its flags differ from the precompiled header's.
-set_source_files_properties(rays/circular_ray_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma"
+# (rays/ray_batch.cpp); its flags differ from the precompiled header's.
+set_source_files_properties(rays/ray_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma"
   SKIP_PRECOMPILE_HEADERS ON)
-set_source_files_properties(rays/circular_ray_batch_sse2.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(rays/ray_batch_sse2.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 if(VCRF_UNINSTRUMENTED_OPTIONS)  # their flags differ from the precompiled header's
   set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp
     verify/mesh_verifier.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

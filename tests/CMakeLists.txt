@@ -11,7 +11,7 @@ add_executable(vcrf_tests
   surface/mesh_height_grid_test.cpp
   surface/tessellate_part_test.cpp
   rays/circular_ray_test.cpp
-  rays/circular_ray_batch_test.cpp
+  rays/ray_batch_test.cpp
   planner/drop_closed_form_test.cpp
   planner/tilt_closed_form_test.cpp
   planner/local_tilt_limit_test.cpp

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "planner/surface_search.h"
+#include "rays/ray_batch.h"
 #include "rays/vertical_ray.h"
 
 namespace vcrf {
@@ -31,9 +32,11 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
   double margin = kShiftMargin;
   int spent = 0;  // rays fired by earlier attempts
   for (int attempt = 0; attempt < kReachAttempts; ++attempt) {
-    exact.index.samples_within(frame.centre.head<2>(), tool_reach + margin, scratch.ids);
+    exact.index.samples_within(frame.centre.head<2>(), tool_reach + margin, scratch.ids, scratch.coords);
     scratch.cost.resize(scratch.ids.size());
-    for (size_t k = 0; k < scratch.ids.size(); ++k) scratch.cost[k] = -frame.touch(cutter, samples.points[scratch.ids[k]]);
+    touch_heights(cutter, frame.axial(), static_cast<int>(scratch.ids.size()), scratch.coords.x.data(),
+                  scratch.coords.y.data(), scratch.coords.z.data(), scratch.cost.data());
+    for (double& c : scratch.cost) c = -c;  // lowest cost: highest touch
     // A conforming tool comes within a hair of the surface over a wide strip, so the highest touch can
     // be in any of the basins along it: each discrete local maximum of the touch is refined.
     const std::vector<int> starts =

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sampling/sample_neighbours.h"
+#include "rays/ray_batch.h"
 #include "rays/vertical_ray.h"
 #include "sampling/shadow_index.h"
 #include "vcrf/cutter.h"
@@ -26,6 +27,8 @@ struct ToolFrame {
     u = axis.cross(helper).normalized();
     w = axis.cross(u);
   }
+  /// The same frame for the batch rays (rays/ray_batch.h).
+  [[nodiscard]] AxialFrame axial() const { return {centre, axis, u, w}; }
   /// Height along the axis, above the insert-centre plane, at which the tool moving along its axis
   /// touches s (-infinity where the axis-parallel ray through s misses the tool).
   [[nodiscard]] double touch(const Cutter& cutter, const Vec3& s) const {
@@ -63,6 +66,7 @@ struct IndexedSurface {
 /// Scratch for touch_along_axis; by_sample must hold +infinity for every sample of the exact surface.
 struct AxialTouchScratch {
   std::vector<int> ids;
+  SampleCoordinates coords;
   std::vector<double> cost, by_sample;
 };
 

@@ -18,7 +18,7 @@
 #include "planner/pose_interference.h"
 #include "planner/surface_search.h"
 #include "rays/circular_ray.h"
-#include "rays/circular_ray_batch.h"
+#include "rays/ray_batch.h"
 #include "rays/vertical_ray.h"
 #include "sampling/sample_neighbours.h"
 #include "sampling/shadow_index.h"
@@ -118,6 +118,7 @@ struct Planner::Workspace {
   std::vector<double> cost;         // cost of each of them
   std::vector<double> by_sample;    // cost indexed by sample, +infinity outside the selection
   std::vector<double> turn[2];      // each selected sample's circular-ray turn, positive and negative sense
+  SampleCoordinates coords;         // the selected samples' coordinates, for the batch rays
   std::vector<double> local[3];     // each selected sample in the pivot frame (x, y, s), for the batch rays
   std::vector<int> body_ids;        // samples within reach of the tool's body
   AxialTouchScratch touch;          // for the final touch on an exact surface (smooth models of meshes)
@@ -610,16 +611,18 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   const bool warm = memory.xy.has_value();
   work.memory = PassMemory{};  // what this position hands the next, filled in as it is found
   work.memory.xy = xy;
-  index.samples_within(xy, cutter.ro + cutter.ri, work.ids);
-  report.drop_samples = static_cast<int>(work.ids.size());
-  const auto sample_drop = [&](const Vec3& s) { return -touch_height(cutter, (s.head<2>() - xy).norm(), s.z()); };
+  index.samples_within(xy, cutter.ro + cutter.ri, work.ids, work.coords);
+  const int shadow = static_cast<int>(work.ids.size());
+  report.drop_samples = shadow;
   // Every ray fired beyond the samples' own counts: the searches' and the polishing's.
   const auto drop_cost = [&](const Vec3& s) {
     ++report.evaluations;
-    return sample_drop(s);
+    return -touch_height(cutter, (s.head<2>() - xy).norm(), s.z());
   };
-  work.cost.resize(work.ids.size());
-  for (size_t k = 0; k < work.ids.size(); ++k) work.cost[k] = sample_drop(samples.points[work.ids[k]]);
+  work.cost.resize(shadow);
+  touch_heights(cutter, AxialFrame::vertical(xy), shadow, work.coords.x.data(), work.coords.y.data(),
+                work.coords.z.data(), work.cost.data());
+  for (double& c : work.cost) c = -c;  // the drop: the negated touch height
   double centre_z = -kInf;
   SurfacePoint p;
   if (found) centre_z = found->centre_z, p = found->p;
@@ -695,16 +698,16 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   //    O1's; and below a quarter turn no tool point gets further than sqrt(2) Ri beyond O1 along e (points
   //    on P's side of O1 lie within sqrt(2) Ri of it in the (e, t) plane, the others turn towards it by
   //    at most Ri sin(beta)). Samples outside that band cannot be reached (docs/method.md, "Reach").
-  index.samples_within(frame.origin.head<2>(), 2 * cutter.ro + cutter.ri, work.ids);
+  index.samples_within(frame.origin.head<2>(), 2 * cutter.ro + cutter.ri, work.ids, work.coords);
   const double max_tilt = opt.max_tilt_deg * kDeg;
   const double reach_e = max_tilt < std::numbers::pi / 2 ? std::sqrt(2.0) * cutter.ri : kInf;
   // One pass over the shadow: the samples within reach kept, in the pivot frame, structure-of-arrays.
   for (auto& v : work.local) v.resize(work.ids.size());
   std::size_t kept = 0;
-  for (const int id : work.ids) {
-    const PivotPoint l = frame.local(samples.points[id]);
+  for (std::size_t k = 0; k < work.ids.size(); ++k) {
+    const PivotPoint l = frame.local(Vec3(work.coords.x[k], work.coords.y[k], work.coords.z[k]));
     if (std::abs(l.s) > cutter.ro + cutter.ri || l.x > reach_e) continue;
-    work.ids[kept] = id;
+    work.ids[kept] = work.ids[k];
     work.local[0][kept] = l.x, work.local[1][kept] = l.y, work.local[2][kept] = l.s;
     ++kept;
   }

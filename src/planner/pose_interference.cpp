@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planner/surface_search.h"
+#include "rays/ray_batch.h"
 
 namespace vcrf {
 namespace {
@@ -27,12 +28,14 @@ PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutt
   const ToolFrame frame(cutter, pose);
   const SampleSet& samples = exact.surface.samples();
   if (scratch.by_sample.size() != static_cast<size_t>(samples.size())) scratch.by_sample.assign(samples.size(), kInf);
-  exact.index.samples_within(frame.centre.head<2>(), cutter.ro + cutter.ri, scratch.ids);
+  exact.index.samples_within(frame.centre.head<2>(), cutter.ro + cutter.ri, scratch.ids, scratch.coords);
   scratch.clearance.resize(scratch.ids.size());
+  touch_heights(cutter, frame.axial(), static_cast<int>(scratch.ids.size()), scratch.coords.x.data(),
+                scratch.coords.y.data(), scratch.coords.z.data(), scratch.clearance.data());
   PoseInterference out;
   for (size_t k = 0; k < scratch.ids.size(); ++k) {
     const int id = scratch.ids[k];
-    const double depth = frame.touch(cutter, samples.points[id]);
+    const double depth = scratch.clearance[k];
     scratch.clearance[k] = -depth;
     scratch.by_sample[id] = -depth;
     if (depth > out.depth_mm) {

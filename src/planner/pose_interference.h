@@ -36,6 +36,7 @@ struct PoseInterference {
 /// Scratch for pose_interference, reused from pose to pose: no allocation once it has grown.
 struct PoseCheckScratch {
   std::vector<int> ids;
+  SampleCoordinates coords;       // their coordinates (the batch rays)
   std::vector<double> clearance;  // -touch of each of ids (a cost: lower is deeper)
   std::vector<double> by_sample;  // +infinity for every sample of the surface on entry and on return
 };

@@ -44,15 +44,31 @@ ShadowIndex::ShadowIndex(const SampleSet& samples) {
   }
   for (std::size_t c = 1; c < row_start_.size(); ++c) row_start_[c] += row_start_[c - 1];
   std::vector<int> fill(row_start_.begin(), row_start_.end() - 1);
-  ids_.resize(n), xs_.resize(n), ys_.resize(n);
+  ids_.resize(n), xs_.resize(n), ys_.resize(n), zs_.resize(n);
   for (int k = 0; k < n; ++k) {  // ascending k: each bucket ascending
     const int at = fill[cell_of[k]]++;
-    ids_[at] = k, xs_[at] = samples.points[k].x(), ys_[at] = samples.points[k].y();
+    ids_[at] = k, xs_[at] = samples.points[k].x(), ys_[at] = samples.points[k].y(), zs_[at] = samples.points[k].z();
   }
 }
 
-void ShadowIndex::samples_within(const Vec2& centre, double radius, std::vector<int>& out) const {
+namespace {
+/// Collects nothing beyond the indices.
+struct NoCoordinates {
+  void clear() {}
+  void push(double, double, double) {}
+};
+/// Collects the coordinates too.
+struct Coordinates {
+  SampleCoordinates& c;
+  void clear() { c.x.clear(), c.y.clear(), c.z.clear(); }
+  void push(double x, double y, double z) { c.x.push_back(x), c.y.push_back(y), c.z.push_back(z); }
+};
+}  // namespace
+
+template <class Collect>
+void ShadowIndex::select(const Vec2& centre, double radius, std::vector<int>& out, Collect&& collect) const {
   out.clear();
+  collect.clear();
   if (ids_.empty() || !(radius >= 0)) return;
   // The cells overlapping the disk's bounding square; in each cell row those are one contiguous run
   // of buckets, so one run of the coordinate arrays is tested against the disk.
@@ -69,14 +85,26 @@ void ShadowIndex::samples_within(const Vec2& centre, double radius, std::vector<
     const int begin = row_start_[j * nx_ + i0], end = row_start_[j * nx_ + i1 + 1];
     for (int k = begin; k < end; ++k) {
       const double dx = xs_[k] - cx, dy = ys_[k] - cy;
-      if (dx * dx + dy * dy <= r2) out.push_back(ids_[k]);
+      if (dx * dx + dy * dy <= r2) {
+        out.push_back(ids_[k]);
+        collect.push(xs_[k], ys_[k], zs_[k]);
+      }
     }
   }
 }
 
+void ShadowIndex::samples_within(const Vec2& centre, double radius, std::vector<int>& out) const {
+  select(centre, radius, out, NoCoordinates{});
+}
+
+void ShadowIndex::samples_within(const Vec2& centre, double radius, std::vector<int>& out,
+                                 SampleCoordinates& coordinates) const {
+  select(centre, radius, out, Coordinates{coordinates});
+}
+
 std::size_t ShadowIndex::memory_bytes() const {
   return row_start_.capacity() * sizeof(int) + ids_.capacity() * sizeof(int) +
-         (xs_.capacity() + ys_.capacity()) * sizeof(double);
+         (xs_.capacity() + ys_.capacity() + zs_.capacity()) * sizeof(double);
 }
 
 }  // namespace vcrf

@@ -225,7 +225,9 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
   // A round's neighbourhood mostly overlaps the last one's, and every edge and facet search is a pure
   // function of its edge or facet: each is run once per call and remembered (per call, so that threads
   // share nothing), and its answer reused exactly as it was.
-  std::unordered_map<std::int64_t, Found> edge_found;  // key: 3 * triangle + edge
+  // key: the edge's two vertices, lower first: an edge shared by two triangles is searched once, and
+  // always from its lower vertex, so its answer does not depend on which triangle asked first.
+  std::unordered_map<std::int64_t, Found> edge_found;
   std::unordered_map<int, Found> facet_found;          // key: triangle
   const auto facet_minimum = [&](int triangle, Vec3& point, double& value) {
     auto it = facet_found.find(triangle);
@@ -237,12 +239,12 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
     if (it->second.value < value) value = it->second.value, point = it->second.point;
   };
   const auto edge_minimum = [&](int triangle, int k) -> const Found& {
-    const std::int64_t key = 3 * std::int64_t{triangle} + k;
+    const auto& t = mesh_.triangles[triangle];
+    const int lo = std::min(t[k], t[(k + 1) % 3]), hi = std::max(t[k], t[(k + 1) % 3]);
+    const std::int64_t key = std::int64_t{lo} * static_cast<std::int64_t>(mesh_.vertices.size()) + hi;
     auto it = edge_found.find(key);
-    if (it == edge_found.end()) {
-      const auto& t = mesh_.triangles[triangle];
-      it = edge_found.emplace(key, edge_lowest(mesh_.vertices[t[k]], mesh_.vertices[t[(k + 1) % 3]], cost, stop_mm)).first;
-    }
+    if (it == edge_found.end())
+      it = edge_found.emplace(key, edge_lowest(mesh_.vertices[lo], mesh_.vertices[hi], cost, stop_mm)).first;
     return it->second;
   };
   for (int round = 0; round < kMaxPolishRounds; ++round) {

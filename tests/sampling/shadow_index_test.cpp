@@ -23,6 +23,13 @@ TEST(ShadowIndex, SelectsExactlyTheSamplesABruteForceScanSelects) {
     const Vec2 c(xy(rng), xy(rng));
     const double r = radius(rng);
     index.samples_within(c, r, got);
+    std::vector<int> with_coordinates;
+    SampleCoordinates xyz;
+    index.samples_within(c, r, with_coordinates, xyz);
+    ASSERT_EQ(with_coordinates, got);
+    ASSERT_EQ(xyz.x.size(), got.size());
+    for (size_t k = 0; k < got.size(); ++k)
+      ASSERT_EQ(Vec3(xyz.x[k], xyz.y[k], xyz.z[k]), s.points[got[k]]) << "coordinates of sample " << got[k];
     std::vector<int> again;
     index.samples_within(c, r, again);
     ASSERT_EQ(got, again) << "the same query must give the same order";

@@ -1,12 +1,12 @@
-// The lane-by-lane closed form of rays/circular_ray_batch.h, for one xsimd architecture. Included
-// only by the per-architecture sources (circular_ray_batch_{sse2,avx2}.cpp), which are compiled with
+// The lane-by-lane closed forms of rays/ray_batch.h, for one xsimd architecture. Included
+// only by the per-architecture sources (ray_batch_{sse2,avx2}.cpp), which are compiled with
 // that architecture's flags: it uses nothing but xsimd (templates on the architecture, so no inline
 // function of another translation unit is compiled here with other instructions).
 #pragma once
 
 #include <xsimd/xsimd.hpp>
 
-namespace vcrf::circular_ray_kernel {
+namespace vcrf::ray_kernel {
 
 /// The cutter as the kernel needs it: plain numbers.
 struct Tool {
@@ -114,10 +114,50 @@ void fire(const Tool& c, int n, const double* x, const double* y, const double* 
   for (int j = 0; k + j < n; ++j) positive[k + j] = tp[j], negative[k + j] = tq[j];
 }
 
-/// The per-architecture instances (circular_ray_batch_sse2.cpp, circular_ray_batch_avx2.cpp).
+/// A tool frame as plain numbers (AxialFrame).
+struct Frame {
+  double centre[3], axis[3], u[3], w[3];
+};
+
+/// touch_heights over whole batches, then the rest through one padded batch.
+template <class Arch>
+void touch(const Tool& c, const Frame& f, int n, const double* x, const double* y, const double* z, double* out) {
+  using B = xsimd::batch<double, Arch>;
+  constexpr int kWidth = static_cast<int>(B::size);
+  constexpr double kInf = __builtin_inf();
+  const B ro(c.ro), ri2(c.ri * c.ri), zero(0.0);
+  const auto lane = [&](const B& px, const B& py, const B& pz) {
+    const B dx = px - B(f.centre[0]), dy = py - B(f.centre[1]), dz = pz - B(f.centre[2]);
+    const B a = dx * B(f.u[0]) + dy * B(f.u[1]) + dz * B(f.u[2]);
+    const B b = dx * B(f.w[0]) + dy * B(f.w[1]) + dz * B(f.w[2]);
+    const B h = dx * B(f.axis[0]) + dy * B(f.axis[1]) + dz * B(f.axis[2]);
+    const B off = xsimd::sqrt(a * a + b * b) - ro;
+    const B d2 = ri2 - off * off;
+    auto hits = d2 >= zero;
+    B depth = xsimd::sqrt(xsimd::max(d2, zero));
+    if (c.bullnose) {  // the flat bottom inside Ro
+      const auto flat = off <= zero;
+      depth = xsimd::select(flat, B(c.ri), depth);
+      hits = hits || flat;
+    }
+    return xsimd::select(hits, h + depth, B(-kInf));
+  };
+  int k = 0;
+  for (; k + kWidth <= n; k += kWidth)
+    lane(B::load_unaligned(x + k), B::load_unaligned(y + k), B::load_unaligned(z + k)).store_unaligned(out + k);
+  if (k == n) return;
+  alignas(64) double tx[kWidth] = {}, ty[kWidth] = {}, tz[kWidth] = {}, to[kWidth];
+  for (int j = 0; k + j < n; ++j) tx[j] = x[k + j], ty[j] = y[k + j], tz[j] = z[k + j];
+  lane(B::load_aligned(tx), B::load_aligned(ty), B::load_aligned(tz)).store_aligned(to);
+  for (int j = 0; k + j < n; ++j) out[k + j] = to[j];
+}
+
+/// The per-architecture instances (ray_batch_sse2.cpp, ray_batch_avx2.cpp).
 void fire_sse2(const Tool& c, int n, const double* x, const double* y, const double* s, double max_turn,
                double* positive, double* negative);
 void fire_avx2(const Tool& c, int n, const double* x, const double* y, const double* s, double max_turn,
                double* positive, double* negative);
+void touch_sse2(const Tool& c, const Frame& f, int n, const double* x, const double* y, const double* z, double* out);
+void touch_avx2(const Tool& c, const Frame& f, int n, const double* x, const double* y, const double* z, double* out);
 
-}  // namespace vcrf::circular_ray_kernel
+}  // namespace vcrf::ray_kernel

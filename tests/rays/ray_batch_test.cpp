@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "rays/circular_ray.h"
-#include "rays/circular_ray_batch.h"
+#include "rays/ray_batch.h"
+#include "rays/vertical_ray.h"
 
 namespace vcrf {
 namespace {
@@ -63,8 +64,55 @@ TEST(CircularRayBatch, EqualsTheScalarRayOnATorusAndABullnose) {
 TEST(CircularRayBatch, EveryBatchLengthAboutTheLaneWidth) {
   const Cutter cutter{CutterKind::Bullnose, 5.0, 2.0};
   for (int n = 0; n <= 19; ++n) expect_batch_matches_scalar(cutter, 2 * std::numbers::pi, n, 10 + n);
-  EXPECT_TRUE(std::string(circular_rays_instruction_set()) == "avx2+fma" ||
-              std::string(circular_rays_instruction_set()) == "sse2");
+  EXPECT_TRUE(std::string(ray_batch_instruction_set()) == "avx2+fma" ||
+              std::string(ray_batch_instruction_set()) == "sse2");
+}
+
+// touch_heights against the scalar touch_height in the tool's frame: a vertical tool, where it is
+// exactly touch_height(rho, z), and a tilted one, on both cutters, both instances, every tail length.
+void expect_touch_matches_scalar(const Cutter& cutter, const AxialFrame& f, int n, unsigned seed,
+                                 RayInstructions instructions) {
+  std::mt19937 rng(seed);
+  const double reach = cutter.ro + cutter.ri;
+  std::uniform_real_distribution<double> coord(-1.3 * reach, 1.3 * reach);
+  std::vector<double> x(n), y(n), z(n), got(n);
+  for (int k = 0; k < n; ++k) x[k] = f.centre.x() + coord(rng), y[k] = f.centre.y() + coord(rng), z[k] = coord(rng);
+  touch_heights(cutter, f, n, x.data(), y.data(), z.data(), got.data(), instructions);
+  int hits = 0, misses = 0;
+  for (int k = 0; k < n; ++k) {
+    const Vec3 d = Vec3(x[k], y[k], z[k]) - f.centre;
+    const double want = touch_height(cutter, std::sqrt(d.dot(f.u) * d.dot(f.u) + d.dot(f.w) * d.dot(f.w)), d.dot(f.axis));
+    if (std::isinf(want)) {
+      ASSERT_TRUE(std::isinf(got[k]) && got[k] < 0) << "point " << k << " got " << got[k];
+      ++misses;
+    } else {
+      ASSERT_NEAR(got[k], want, 1e-12) << "point " << k;
+      ++hits;
+    }
+  }
+  if (n >= 1000) {
+    EXPECT_TRUE(hits > n / 20 && misses > n / 20) << hits << " hits, " << misses << " misses";
+  }
+}
+
+TEST(TouchHeights, EqualTheScalarRayForAVerticalAndATiltedTool) {
+  const Vec3 axis = Vec3(0.3, -0.2, 0.9).normalized();
+  const Vec3 u = axis.cross(Vec3::UnitX()).normalized();
+  const AxialFrame tilted{Vec3(10, -4, 30), axis, u, axis.cross(u)};
+  for (const CutterKind kind : {CutterKind::Torus, CutterKind::Bullnose}) {
+    const Cutter cutter{kind, 6.7, 6.0};
+    for (const RayInstructions ri : {RayInstructions::Best, RayInstructions::Sse2}) {
+      expect_touch_matches_scalar(cutter, AxialFrame::vertical(Vec2(3, 4)), 10000, 1, ri);
+      expect_touch_matches_scalar(cutter, tilted, 10000, 2, ri);
+      for (int n = 0; n <= 11; ++n) expect_touch_matches_scalar(cutter, tilted, n, 3 + n, ri);
+    }
+  }
+  // Vertical: the touch height is the scalar one of (rho, z) exactly as the planner's drop used it.
+  const Cutter torus{CutterKind::Torus, 6.7, 6.0};
+  const double x = 5.5, y = 2.0, z = -1.0;
+  double h = 0;
+  touch_heights(torus, AxialFrame::vertical(Vec2(1, 1)), 1, &x, &y, &z, &h);
+  EXPECT_NEAR(h, touch_height(torus, std::hypot(4.5, 1.0), -1.0), 1e-14);
 }
 
 }  // namespace
