@@ -38,11 +38,13 @@ class MeshSurface final : public PartSurface {
   /// Descends over the triangles near `at`: every vertex, the minimum along every edge and inside every
   /// facet within about one edge length, moving to the best and repeating until nothing improves. Each
   /// edge and facet is searched at most once per call (its answer is kept for later rounds).
-  [[nodiscard]] SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm) const override;
+  /// With `axial`, a facet's inside is its tool's support point (closed form) where that lies inside it.
+  [[nodiscard]] SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm,
+                                    const AxialTouchShape* axial = nullptr) const override;
 
   /// Every vertex, the minimum along every edge and inside every facet within radius_mm of `at`.
   [[nodiscard]] SurfacePoint lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                         double stop_mm) const override;
+                                         double stop_mm, const AxialTouchShape* axial = nullptr) const override;
 
   [[nodiscard]] const TriangleMesh& mesh() const { return mesh_; }
   /// The triangle point(xy) lies on (the highest above (x, y)); -1 where there is none.

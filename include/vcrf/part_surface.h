@@ -37,6 +37,16 @@ struct LocalShape {
 /// Cost of a surface point for a local search; +infinity marks points that are not admissible.
 using PointCost = std::function<double(const Vec3&)>;
 
+/// What a cost is, where it is the tool's touch along its axis, negated (cost(s) = -touch(s) plus a
+/// constant: the drop, the final check of a pose, the axial touch): a surface may then take the lowest
+/// cost over one of its planar elements in closed form (the tool's support point, docs/meshes.md,
+/// "Closed-form facets"). The caller promises the cost is that touch.
+struct AxialTouchShape {
+  Vec3 centre;  ///< a point on the tool's axis
+  Vec3 axis;    ///< unit, from the tip into the tool
+  double ro = 0, ri = 0;
+};
+
 /// The contract: samples to fire rays from, and the exact surface behind them: one or more faces, each
 /// parametrised over a 2-D domain, so that the planner can refine around any sample in its face.
 class PartSurface {
@@ -89,17 +99,19 @@ class PartSurface {
   /// Where a cost is not smooth (on a mesh its minima sit on facets, edges or vertices, and a search in
   /// the parameters stalls on creases), improves a local search's result `at` on the surface's own
   /// elements until steps move less than `stop_mm`. Smooth surfaces return `at` as it is.
-  [[nodiscard]] virtual SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm) const {
-    (void)cost, (void)stop_mm;
+  /// `axial`: where the cost is an axial touch, its tool (closed forms on planar elements); or nullptr.
+  [[nodiscard]] virtual SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm,
+                                            const AxialTouchShape* axial = nullptr) const {
+    (void)cost, (void)stop_mm, (void)axial;
     return at;
   }
 
   /// The lowest cost on the surface within radius_mm of `at`, looked for everywhere in that disk, not by
   /// descent: on a mesh every vertex, edge and facet there; on a smooth surface polish() of `at`.
   [[nodiscard]] virtual SurfacePoint lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                                 double stop_mm) const {
+                                                 double stop_mm, const AxialTouchShape* axial = nullptr) const {
     (void)radius_mm;
-    return polish(at, cost, stop_mm);
+    return polish(at, cost, stop_mm, axial);
   }
 
   /// Where this surface stands in for another (a smooth surface fitted to a mesh), the one each planned

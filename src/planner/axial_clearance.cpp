@@ -52,15 +52,17 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
     // Around each, every element of the exact surface within a sample spacing and a half (the facets
     // whose insides can hold a higher touch than the samples around them) is examined.
     const double around = kAroundSpacings * samples.spacing_mm;
+    const AxialTouchShape shape = frame.shape(cutter);
     for (int id : starts) {
       const SurfacePoint sample{samples.points[id], samples.params[id], false, samples.face_of(id)};
-      SurfacePoint at = exact.surface.lowest_near(sample, cost, around, stop_mm);
+      SurfacePoint at = exact.surface.lowest_near(sample, cost, around, stop_mm, &shape);
       // A surface whose elements are not exact (smooth: lowest_near gave the sample back) gets the
       // search in its parameters; on a mesh the elements around were already examined exactly, and a
       // parameter search over its creases would crawl.
       if (refinement == AxialRefinement::InParametersThenOnElements && at.p == sample.p) {
         const SurfaceSearchResult r = search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, settle_mm);
-        if (frame.touch(cutter, r.at.p) > frame.touch(cutter, sample.p)) at = exact.surface.lowest_near(r.at, cost, around, stop_mm);
+        if (frame.touch(cutter, r.at.p) > frame.touch(cutter, sample.p))
+          at = exact.surface.lowest_near(r.at, cost, around, stop_mm, &shape);
       }
       const double h_at = frame.touch(cutter, at.p), h_sample = frame.touch(cutter, sample.p);
       if (std::max(h_at, h_sample) > out.shift) {
@@ -85,7 +87,8 @@ SurfacePoint closest_along_axis(const PartSurface& exact, const Cutter& cutter, 
   };
   SurfacePoint start = near;
   start.p = exact.point(near.face, near.param);
-  return exact.polish(start, cost, stop_mm);
+  const AxialTouchShape shape = frame.shape(cutter);
+  return exact.polish(start, cost, stop_mm, &shape);
 }
 
 }  // namespace vcrf

@@ -520,9 +520,10 @@ void Planner::Impl::final_check(const Vec2& xy, PositionKind kind, PositionRepor
         // when it is separate from P and touches to the tolerance.
         const ToolFrame at(cutter, pos);
         const PointCost closeness = [&](const Vec3& x) { return -at.touch(cutter, x); };
+        const AxialTouchShape shape = at.shape(cutter);
         const SurfacePoint q = surface.polish(
             search_in_parameters(surface, blocker.face, blocker.param, closeness, step_stop_mm, kDropSettle).at,
-            closeness, step_stop_mm);
+            closeness, step_stop_mm, &shape);
         if ((q.p - *pos.p1).norm() >= near_p_mm && at.touch(cutter, q.p) >= -tolerance) {
           pos.status = ContactStatus::TwoContacts;
           pos.p2 = q.p;
@@ -626,11 +627,12 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   double centre_z = -kInf;
   SurfacePoint p;
   if (found) centre_z = found->centre_z, p = found->p;
+  const AxialTouchShape drop_shape{Vec3(xy.x(), xy.y(), 0), Vec3::UnitZ(), cutter.ro, cutter.ri};  // the vertical tool
   const auto search_drop = [&](int face, const Vec2& from) {
     SurfaceSearchResult r = search_across_edges(
         surface, search_in_parameters(surface, face, from, drop_cost, step_stop_mm, kDropSettle), drop_cost,
         step_stop_mm, kDropSettle);
-    r.at = surface.polish(r.at, drop_cost, step_stop_mm);
+    r.at = surface.polish(r.at, drop_cost, step_stop_mm, &drop_shape);
     r.value = drop_cost(r.at.p);
     if (-r.value > centre_z) {
       centre_z = -r.value;

@@ -48,6 +48,7 @@ PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutt
     return -frame.touch(cutter, s);
   };
   const double around = kAroundSpacings * samples.spacing_mm;
+  const AxialTouchShape shape = frame.shape(cutter);
   for (size_t k = 0; k < scratch.ids.size(); ++k) {
     const double c = scratch.clearance[k];
     if (!(c <= band_mm)) continue;  // clear by more than the band (or out of the tool's shadow)
@@ -71,7 +72,7 @@ PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutt
         exact.surface, search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, kSettleFraction * stop_mm),
         cost, stop_mm, kSettleFraction * stop_mm);
     const SurfacePoint from = r.value < c ? r.at : sample;
-    const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm);
+    const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm, &shape);
     const double depth = std::max(frame.touch(cutter, at.p), frame.touch(cutter, from.p));
     if (depth > out.depth_mm) {
       out.depth_mm = depth;

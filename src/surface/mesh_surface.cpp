@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 
 #include "planner/local_search.h"
@@ -202,9 +203,59 @@ Found edge_lowest(const Vec3& p, const Vec3& q, const PointCost& cost, double st
   return {p + u * (q - p), v};
 }
 
-/// The lowest cost inside the facet a, b, c, searched in barycentric coordinates (s, t) with s, t >= 0,
-/// s + t <= 1, to `stop_mm`.
-Found facet_lowest(const Vec3& a, const Vec3& b, const Vec3& c, const PointCost& cost, double stop_mm) {
+/// Facets within this cosine of being parallel to the tool's axis, or of being perpendicular to it
+/// (the direction across the axis then has no length: every point of the bottom circle touches at
+/// once), are searched instead.
+constexpr double kMinAxisCosine = 1e-6;
+constexpr double kMinAcross = 1e-9;
+/// Barycentric slack of the closed-form contact's inside test.
+constexpr double kInsideSlack = 1e-12;
+
+/// The closed form of an axial touch over a plane (docs/meshes.md, "Closed-form facets"): the tool
+/// lowered along its axis first meets the plane of a b c at its support point in the direction -n (n
+/// the facet's unit normal towards the tool), the point of the major circle farthest across the axis
+/// along -n plus Ri along -n, moved along the axis onto the plane. Every other point of the plane is
+/// then on or below the tool, so it is the plane's highest touch.
+struct SupportContact {
+  enum class Kind { Inside, Outside, NoClosedForm } kind;
+  Vec3 point;
+};
+/// NoClosedForm where the facet is degenerate or nearly parallel or perpendicular to the axis.
+SupportContact facet_support_contact(const Vec3& a, const Vec3& b, const Vec3& c, const AxialTouchShape& tool) {
+  using Kind = SupportContact::Kind;
+  Vec3 n = (b - a).cross(c - a);
+  const double length = n.norm();
+  if (!(length > 0)) return {Kind::NoClosedForm, a};
+  n /= length;
+  double along = n.dot(tool.axis);
+  if (along < 0) n = -n, along = -along;
+  if (!(along > kMinAxisCosine)) return {Kind::NoClosedForm, a};
+  const Vec3 across = -n + along * tool.axis;  // -n without its part along the axis
+  const double across_length = across.norm();
+  if (!(across_length > kMinAcross)) return {Kind::NoClosedForm, a};
+  const Vec3 support = tool.centre + tool.ro / across_length * across - tool.ri * n;
+  const Vec3 s = support + (n.dot(a - support) / along) * tool.axis;
+  // Barycentric coordinates of s in the facet.
+  const Vec3 e0 = b - a, e1 = c - a, e2 = s - a;
+  const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = e2.dot(e0), d21 = e2.dot(e1);
+  const double det = d00 * d11 - d01 * d01;
+  if (!(det > 0)) return {Kind::NoClosedForm, a};
+  const double v = (d11 * d20 - d01 * d21) / det, w = (d00 * d21 - d01 * d20) / det;
+  const bool inside = v >= -kInsideSlack && w >= -kInsideSlack && v + w <= 1 + kInsideSlack;
+  return {inside ? Kind::Inside : Kind::Outside, s};
+}
+
+/// The lowest cost inside the facet a, b, c: with `axial` the closed form where it applies, else
+/// searched in barycentric coordinates (s, t) with s, t >= 0, s + t <= 1, to `stop_mm`. Where the
+/// closed form's contact lies outside the facet, the facet's lowest cost is on its edges, which the
+/// callers search anyway; its first vertex stands in for it.
+Found facet_lowest(const Vec3& a, const Vec3& b, const Vec3& c, const PointCost& cost, double stop_mm,
+                   const AxialTouchShape* axial) {
+  if (axial) {
+    const SupportContact contact = facet_support_contact(a, b, c, *axial);
+    if (contact.kind == SupportContact::Kind::Inside) return {contact.point, cost(contact.point)};
+    if (contact.kind == SupportContact::Kind::Outside) return {a, cost(a)};
+  }
   LocalSearchOptions opt;
   opt.step = Vec2(0.25, 0.25);
   opt.stop_fraction = stop_mm / (4 * std::max((b - a).norm(), (c - a).norm()));
@@ -218,7 +269,8 @@ Found facet_lowest(const Vec3& a, const Vec3& b, const Vec3& c, const PointCost&
 
 }  // namespace
 
-SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, double stop_mm) const {
+SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, double stop_mm,
+                                 const AxialTouchShape* axial) const {
   Vec3 best = at.p;
   double best_v = cost(best);
   std::vector<AabbTree::Primitive_id> near;
@@ -234,7 +286,7 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
     if (it == facet_found.end()) {
       const auto& t = mesh_.triangles[triangle];
       it = facet_found.emplace(triangle, facet_lowest(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]],
-                                                      cost, stop_mm)).first;
+                                                      cost, stop_mm, axial)).first;
     }
     if (it->second.value < value) value = it->second.value, point = it->second.point;
   };
@@ -278,7 +330,7 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
 }
 
 SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                      double stop_mm) const {
+                                      double stop_mm, const AxialTouchShape* axial) const {
   Vec3 best = at.p;
   double best_v = cost(best);
   const Vec3& c = at.p;
@@ -293,7 +345,7 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
     const auto& t = mesh_.triangles[static_cast<size_t>(id)];
     // Its edges (each examined from both its triangles: cheap next to the facet search), and its inside.
     for (int k = 0; k < 3; ++k) keep(edge_lowest(mesh_.vertices[t[k]], mesh_.vertices[t[(k + 1) % 3]], cost, stop_mm));
-    keep(facet_lowest(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], cost, stop_mm));
+    keep(facet_lowest(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], cost, stop_mm, axial));
   }
   SurfacePoint out = at;
   out.p = best;

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "support/grid_mesh.h"
 #include "vcrf/mesh_surface.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
 #include "vcrf/tessellate.h"
+#include "rays/vertical_ray.h"
 #include "vcrf/verifier.h"
 
 namespace vcrf {
@@ -113,6 +115,52 @@ TEST(MeshSurface, SamplesLieOnTheMeshAndKnowTheirTriangle) {
     EXPECT_NEAR(b.sum(), 1, 1e-9);
   }
   EXPECT_TRUE(std::isinf(surface.point(Vec2(500, 500)).z())) << "off the mesh there is no surface";
+}
+
+// The closed-form facet of an axial touch (the tool's support point) against a dense scan of the
+// facet: random facets and tools, the tool vertical and tilted. lowest_near with the shape must find
+// the facet's highest touch at least as well as the scan (and the parameter search without it), and
+// where the support point falls inside the facet, lie on it.
+TEST(MeshSurface, AnAxialTouchOverAFacetIsItsToolsSupportPoint) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int inside = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Cutter cutter{trial % 2 ? CutterKind::Bullnose : CutterKind::Torus, 6.7, 6.0};
+    TriangleMesh mesh;
+    const Vec3 a(u(rng) * 3, u(rng) * 3, u(rng)), b = a + Vec3(30 + u(rng), u(rng), 6 * u(rng)),
+               c = a + Vec3(u(rng), 30 + u(rng), 6 * u(rng));
+    mesh.vertices = {a, b, c};
+    mesh.triangles = {{0, 1, 2}};
+    const MeshSurface surface(mesh, 0.5);
+    ToolPosition pose;
+    pose.axis = trial < 30 ? Vec3::UnitZ() : Vec3(0.3 * u(rng), 0.3 * u(rng), 1).normalized();
+    pose.tip = (a + b + c) / 3 + Vec3(4 * u(rng), 4 * u(rng), 20);
+    const Vec3 centre = pose.tip + cutter.ri * pose.axis;
+    const Vec3 helper = std::abs(pose.axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    const Vec3 pu = pose.axis.cross(helper).normalized(), pw = pose.axis.cross(pu);
+    const PointCost cost = [&](const Vec3& s) {
+      const Vec3 d = s - centre;
+      return -touch_height(cutter, std::hypot(d.dot(pu), d.dot(pw)), d.dot(pose.axis));
+    };
+    double scan = INFINITY;
+    constexpr int kN = 400;
+    for (int i = 0; i <= kN; ++i)
+      for (int j = 0; i + j <= kN; ++j) scan = std::min(scan, cost(a + (b - a) * (double(i) / kN) + (c - a) * (double(j) / kN)));
+    if (!std::isfinite(scan)) continue;
+    const AxialTouchShape shape{centre, pose.axis, cutter.ro, cutter.ri};
+    const SurfacePoint from{a, a.head<2>(), false, 0};
+    const SurfacePoint closed = surface.lowest_near(from, cost, 50, 1e-7, &shape);
+    const SurfacePoint searched = surface.lowest_near(from, cost, 50, 1e-7);
+    EXPECT_LE(cost(closed.p), scan + 1e-12) << "trial " << trial;
+    EXPECT_LE(cost(closed.p), cost(searched.p) + 1e-9) << "trial " << trial;
+    EXPECT_GE(cost(closed.p), scan - 1e-3) << "no point of the facet is higher than the scan allows, trial " << trial;
+    // Strictly inside the facet (off its edges): the closed form's answer, not an edge's.
+    const Eigen::Matrix<double, 3, 2> e = (Eigen::Matrix<double, 3, 2>() << b - a, c - a).finished();
+    const Vec2 bary = e.colPivHouseholderQr().solve(closed.p - a);
+    if (bary.minCoeff() > 1e-6 && bary.sum() < 1 - 1e-6) ++inside;
+  }
+  EXPECT_GT(inside, 20);
 }
 
 }  // namespace
