@@ -87,7 +87,7 @@ add_library(vcrf_core
 )
 add_library(vcrf::core ALIAS vcrf_core)
 # The objects that instantiate CGAL (AABB trees, exact predicates): see VCRF_SANITIZE_CGAL_SOURCES.
-set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp
+set_source_files_properties(surface/mesh_height_grid.cpp
   verify/mesh_verifier.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
 vcrf_precompile(vcrf_core)
 # The batch rays' AVX2 instance is compiled for AVX2 with FMA and called only where the CPU has them
@@ -96,7 +96,7 @@ set_source_files_properties(rays/ray_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "
   SKIP_PRECOMPILE_HEADERS ON)
 set_source_files_properties(rays/ray_batch_sse2.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 if(VCRF_UNINSTRUMENTED_OPTIONS)  # their flags differ from the precompiled header's
-  set_source_files_properties(surface/mesh_surface.cpp surface/mesh_height_grid.cpp
+  set_source_files_properties(surface/mesh_height_grid.cpp
     verify/mesh_verifier.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_include_directories(vcrf_core

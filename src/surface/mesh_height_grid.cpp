@@ -129,6 +129,54 @@ int MeshHeightGrid::row(double y) const {
   return std::clamp(static_cast<int>((y - lo_.y()) * inv_cell_.y()), 0, ny_ - 1);
 }
 
+namespace {
+/// Whether the triangle a b c meets the box of centre `c` and half-sizes `h` (Akenine-Moeller's
+/// separating axes: the box's three, the triangle's normal, and the nine crosses of their edges), with
+/// `slack` added to every box radius so that touching counts as meeting.
+bool triangle_meets_box(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& centre, const Vec3& h, double slack) {
+  const Vec3 v[3] = {a - centre, b - centre, c - centre};
+  for (int axis = 0; axis < 3; ++axis) {
+    const double lo = std::min({v[0][axis], v[1][axis], v[2][axis]}), hi = std::max({v[0][axis], v[1][axis], v[2][axis]});
+    if (lo > h[axis] + slack || hi < -h[axis] - slack) return false;
+  }
+  const Vec3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  const auto separated = [&](const Vec3& n) {
+    const double p0 = n.dot(v[0]), p1 = n.dot(v[1]), p2 = n.dot(v[2]);
+    const double r = h.x() * std::abs(n.x()) + h.y() * std::abs(n.y()) + h.z() * std::abs(n.z()) + slack * n.lpNorm<1>();
+    return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
+  };
+  if (separated(e[0].cross(e[1]))) return false;
+  for (const Vec3& edge : e)
+    for (int axis = 0; axis < 3; ++axis)
+      if (separated(Vec3::Unit(axis).cross(edge))) return false;
+  return true;
+}
+}  // namespace
+
+void MeshHeightGrid::triangles_meeting(const Box3& box, std::vector<int>& out) const {
+  out.clear();
+  if (ids_.empty() || !(box.max.x() >= lo_.x() && box.max.y() >= lo_.y() && box.min.x() <= hi_.x() && box.min.y() <= hi_.y()))
+    return;
+  const Vec3 centre = 0.5 * (box.min + box.max), half = 0.5 * (box.max - box.min);
+  const double slack = 1e-12 * std::max(1.0, box.max.cwiseAbs().maxCoeff());
+  const int c0 = column(box.min.x()), c1 = column(box.max.x()), r0 = row(box.min.y()), r1 = row(box.max.y());
+  for (int i = c0; i <= c1; ++i)
+    for (int j = r0; j <= r1; ++j) {
+      const size_t bucket = static_cast<size_t>(i) * ny_ + j;
+      for (std::uint32_t e = first_[bucket]; e < first_[bucket + 1]; ++e) out.push_back(ids_[e]);
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  std::erase_if(out, [&](int k) {
+    const auto& t = mesh_.triangles[k];
+    return !triangle_meets_box(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], centre, half, slack);
+  });
+}
+
+std::size_t MeshHeightGrid::memory_bytes() const {
+  return first_.capacity() * sizeof(std::uint32_t) + ids_.capacity() * sizeof(int);
+}
+
 double MeshHeightGrid::entries_per_triangle() const {
   return mesh_.triangles.empty() ? 0 : double(ids_.size()) / double(mesh_.triangles.size());
 }

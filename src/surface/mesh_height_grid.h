@@ -29,6 +29,14 @@ class MeshHeightGrid {
   /// point there. None where the line misses every triangle (a hole, off the mesh, or a NaN).
   [[nodiscard]] std::optional<Hit> top(double x, double y) const;
 
+  /// The triangles that meet the axis-aligned box (separating-axis test in floating point, inclusive
+  /// at the boundary to a relative 1e-12: a triangle that touches the box is in), ascending, into `out`.
+  /// Looks only at the buckets under the box.
+  void triangles_meeting(const Box3& box, std::vector<int>& out) const;
+
+  /// Bytes the grid holds (its buckets), beyond the mesh.
+  [[nodiscard]] std::size_t memory_bytes() const;
+
   /// Bucket entries over triangles: at most kMaxEntriesPerTriangle (the grid coarsens until it is).
   [[nodiscard]] double entries_per_triangle() const;
 

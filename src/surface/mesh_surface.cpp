@@ -1,10 +1,5 @@
 #include "vcrf/mesh_surface.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <boost/iterator/counting_iterator.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -15,45 +10,11 @@
 
 #include "planner/local_search.h"
 #include "surface/mesh_height_grid.h"
-
 #include "vcrf/error.h"
 #include "iteration_limits.h"
 
 namespace vcrf {
 namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Triangle = Kernel::Triangle_3;
-
-Kernel::Point_3 to_cgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
-
-/// An AABB-tree primitive that is one triangle of the mesh, by index (the tree's Primitive concept: Id,
-/// Datum, Point). Its CGAL triangle is built whenever the tree asks, from the mesh's own vertices: the
-/// same coordinates, and the same reference point (the first vertex) as CGAL's AABB_triangle_primitive
-/// over stored copies, so the tree and its answers are the same, without 72 bytes a triangle of copies.
-class MeshTrianglePrimitive {
- public:
-  using Id = int;
-  using Datum = Triangle;
-  using Point = Kernel::Point_3;
-  MeshTrianglePrimitive() = default;
-  MeshTrianglePrimitive(boost::counting_iterator<int> triangle, const TriangleMesh* mesh)
-      : mesh_(mesh), triangle_(*triangle) {}
-  [[nodiscard]] Datum datum() const {
-    const auto& t = mesh_->triangles[static_cast<size_t>(triangle_)];
-    return {to_cgal(mesh_->vertices[t[0]]), to_cgal(mesh_->vertices[t[1]]), to_cgal(mesh_->vertices[t[2]])};
-  }
-  [[nodiscard]] Id id() const { return triangle_; }
-  [[nodiscard]] Point reference_point() const {
-    return to_cgal(mesh_->vertices[mesh_->triangles[static_cast<size_t>(triangle_)][0]]);
-  }
-
- private:
-  const TriangleMesh* mesh_ = nullptr;
-  int triangle_ = 0;
-};
-
-using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, MeshTrianglePrimitive>>;
 
 /// Meshes whose typical edge is at least this many sample spacings get their vertices as samples too.
 constexpr double kVertexSamplesFromEdge = 0.5;
@@ -70,29 +31,9 @@ constexpr int kMaxSamplesPerDirection = 20001;
 
 struct MeshSurface::Tree {
   explicit Tree(const TriangleMesh& mesh) : grid(mesh) {}
-  /// Answers point() and places the samples: exact, and far cheaper than a ray cast in the tree.
+  /// Answers point(), places the samples, and gives polishing the triangles near a point and the facet
+  /// under it: exact, and far cheaper than a ray cast or a box query in an AABB tree.
   MeshHeightGrid grid;
-  /// For polishing: the triangles near a point, and the facet under it (the ray cast below picks the
-  /// same facet among those that share an edge or vertex as it always has, so polishing's path is kept).
-  AabbTree tree;
-  double z_start = 0;  // vertical rays start above the whole mesh
-
-  /// Highest hit of the vertical line through (x, y), and the triangle hit.
-  [[nodiscard]] std::optional<std::pair<Vec3, int>> top(double x, double y) const {
-    const Kernel::Ray_3 ray(Kernel::Point_3(x, y, z_start), Kernel::Direction_3(0, 0, -1));
-    const auto hit = tree.first_intersection(ray);
-    if (!hit) return std::nullopt;
-    const Kernel::Point_3* p = boost::get<Kernel::Point_3>(&hit->first);
-    const int triangle = hit->second;
-    if (p == nullptr) {
-      // The ray runs along a vertical triangle: its highest point on the line is its top vertex there.
-      const auto* s = boost::get<Kernel::Segment_3>(&hit->first);
-      if (s == nullptr) return std::nullopt;
-      const Kernel::Point_3& q = s->source().z() > s->target().z() ? s->source() : s->target();
-      return std::pair{Vec3(q.x(), q.y(), q.z()), triangle};
-    }
-    return std::pair{Vec3(p->x(), p->y(), p->z()), triangle};
-  }
 };
 
 MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move(mesh)) {
@@ -101,10 +42,6 @@ MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move
     throw InputError("sample spacing must be a positive number of mm, got " + std::to_string(spacing_mm));
   tree_ = std::make_unique<Tree>(mesh_);
   const Box3 box = mesh_.bounds();
-  const int triangles = static_cast<int>(mesh_.triangles.size());
-  tree_->tree.insert(boost::counting_iterator<int>(0), boost::counting_iterator<int>(triangles), &mesh_);
-  tree_->tree.build();
-  tree_->z_start = box.max.z() + 1 + std::abs(box.max.z()) * 1e-6;
 
   const Vec2 lo = box.min.head<2>(), hi = box.max.head<2>();
   const Vec2 size = (hi - lo).cwiseMax(Vec2::Constant(spacing_mm));
@@ -316,7 +253,7 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
                                  const AxialTouchShape* axial) const {
   Vec3 best = at.p;
   double best_v = cost(best);
-  std::vector<AabbTree::Primitive_id> near;
+  std::vector<int> near;
   // A round's neighbourhood mostly overlaps the last one's, and every edge and facet search is a pure
   // function of its edge or facet: each is run once per call and remembered (per call, so that threads
   // share nothing), and its answer reused exactly as it was.
@@ -344,9 +281,7 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
   };
   for (int round = 0; round < kMaxPolishRounds; ++round) {
     const double r = typical_edge_mm_;
-    const Kernel::Iso_cuboid_3 box(best.x() - r, best.y() - r, best.z() - r, best.x() + r, best.y() + r, best.z() + r);
-    near.clear();
-    tree_->tree.all_intersected_primitives(box, std::back_inserter(near));
+    tree_->grid.triangles_meeting(Box3{best - Vec3::Constant(r), best + Vec3::Constant(r)}, near);
     Vec3 round_best = best;
     double round_v = best_v;
     // Every vertex and the minimum along every edge near the best point...
@@ -357,7 +292,7 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
       }
     }
     // ... and inside the facet under it; once vertices and edges gain nothing, inside every facet near.
-    if (const auto under = tree_->top(round_best.x(), round_best.y())) facet_minimum(under->second, round_best, round_v);
+    if (const auto under = tree_->grid.top(round_best.x(), round_best.y())) facet_minimum(under->triangle, round_best, round_v);
     if (!(round_v < best_v)) {
       for (const auto& id : near) facet_minimum(id, round_best, round_v);
       if (!(round_v < best_v)) break;
@@ -377,10 +312,8 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
   Vec3 best = at.p;
   double best_v = cost(best);
   const Vec3& c = at.p;
-  const Kernel::Iso_cuboid_3 box(c.x() - radius_mm, c.y() - radius_mm, c.z() - radius_mm, c.x() + radius_mm,
-                                 c.y() + radius_mm, c.z() + radius_mm);
-  std::vector<AabbTree::Primitive_id> near;
-  tree_->tree.all_intersected_primitives(box, std::back_inserter(near));
+  std::vector<int> near;
+  tree_->grid.triangles_meeting(Box3{c - Vec3::Constant(radius_mm), c + Vec3::Constant(radius_mm)}, near);
   const auto keep = [&](const Found& f) {
     if (f.value < best_v) best_v = f.value, best = f.point;
   };

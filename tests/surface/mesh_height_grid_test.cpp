@@ -168,5 +168,37 @@ TEST(MeshHeightGrid, LongThinTrianglesKeepTheGridSmall) {
   expect_agree_everywhere(m, 5000, 4);
 }
 
+// The triangles meeting a box (what polishing examines) against CGAL's exact triangle-box test, on a
+// paper-surface mesh, a mesh of layers with vertical walls, and boxes that reach off the mesh.
+TEST(MeshHeightGrid, TheTrianglesMeetingABoxAreThoseCgalFindsExactly) {
+  const TriangleMesh paper = tessellate(paper_surface("saddle"), 40, 40);
+  const TriangleMesh walls = test::grid_mesh([](double x, double y) { return std::floor(x / 7) * 3 + 0.1 * y; }, 0, 50, 0, 40, 25);
+  for (const TriangleMesh* m : {&paper, &walls}) {
+    const MeshHeightGrid grid(*m);
+    const Box3 bounds = m->bounds();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> t(-0.1, 1.1), size(0.05, 6);
+    std::vector<int> got;
+    int non_empty = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const Vec3 c(bounds.min.x() + t(rng) * (bounds.max.x() - bounds.min.x()),
+                   bounds.min.y() + t(rng) * (bounds.max.y() - bounds.min.y()),
+                   bounds.min.z() + t(rng) * (bounds.max.z() - bounds.min.z()));
+      const Vec3 h(size(rng), size(rng), size(rng));
+      grid.triangles_meeting(Box3{c - h, c + h}, got);
+      std::vector<int> want;
+      const Kernel::Iso_cuboid_3 box(c.x() - h.x(), c.y() - h.y(), c.z() - h.z(), c.x() + h.x(), c.y() + h.y(), c.z() + h.z());
+      for (size_t k = 0; k < m->triangles.size(); ++k) {
+        const auto cg = [&](int v) { return Kernel::Point_3(m->vertices[v].x(), m->vertices[v].y(), m->vertices[v].z()); };
+        const auto& tr = m->triangles[k];
+        if (CGAL::do_intersect(Triangle(cg(tr[0]), cg(tr[1]), cg(tr[2])), box)) want.push_back(static_cast<int>(k));
+      }
+      ASSERT_EQ(got, want) << "box centre " << c.transpose() << " half " << h.transpose();
+      non_empty += !want.empty();
+    }
+    EXPECT_GT(non_empty, 50);
+  }
+}
+
 }  // namespace
 }  // namespace vcrf
