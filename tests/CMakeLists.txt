@@ -90,6 +90,11 @@ target_link_libraries(vcrf_geometry_tests PRIVATE vcrf::core GTest::gtest GTest:
 vcrf_precompile(vcrf_geometry_tests <gtest/gtest.h>)
 gtest_discover_tests(vcrf_geometry_tests DISCOVERY_TIMEOUT 60)
 
+# Planning allocates nothing a position (issue 13): its own binary, since it replaces operator new to count.
+add_executable(vcrf_allocation_tests allocation/plan_allocation_test.cpp)
+target_link_libraries(vcrf_allocation_tests PRIVATE vcrf::core GTest::gtest GTest::gtest_main vcrf_warnings)
+gtest_discover_tests(vcrf_allocation_tests DISCOVERY_TIMEOUT 60)
+
 # End to end: the command line, as a user runs it.
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env VCRF=$<TARGET_FILE:vcrf> bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/end_to_end.sh)

@@ -57,13 +57,19 @@ std::vector<Workload> bench_workloads(bool quick) {
 std::vector<Workload> scaling_workloads(bool quick) {
   std::vector<Workload> out;
   const Cutter torus{CutterKind::Torus, 6.7, 6.0};
-  for (int cells : quick ? std::vector<int>{22, 71} : std::vector<int>{22, 71, 224, 708}) {
+  // 2 * 2236^2 = 9,999,392 triangles: the largest, timed on all threads (one-thread runs of the cold
+  // start and the reference would take most of the series' time).
+  for (int cells : quick ? std::vector<int>{22, 71} : std::vector<int>{22, 71, 224, 708, 2236}) {
     out.push_back({"scale-mesh-" + std::to_string(2 * cells * cells), "convex mesh, 760 positions",
-                   mesh("convex", cells), torus, make_footprint(paper_footprint()), false, 1});
+                   mesh("convex", cells), torus, make_footprint(paper_footprint()), false, cells > 1000 ? 0 : 1});
   }
   for (double forward : quick ? std::vector<double>{2, 1} : std::vector<double>{2, 0.5, 0.125}) {
     const auto fp = paper_steps(18, forward);
     out.push_back({"scale-footprint-" + std::to_string(fp.size()), "convex patch", patch("convex"), torus, fp, false, 1});
+  }
+  if (!quick) {  // 668 passes 0.225 mm apart x 1,501 positions 0.1 mm apart: about a million, all threads
+    const auto fp = paper_steps(0.225, 0.1);
+    out.push_back({"scale-footprint-" + std::to_string(fp.size()), "convex patch", patch("convex"), torus, fp, false, 0});
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 
+#include "vcrf/function_ref.h"
 #include "vcrf/geometry.h"
 #include "vcrf/sample_set.h"
 
@@ -35,7 +36,8 @@ struct LocalShape {
 };
 
 /// Cost of a surface point for a local search; +infinity marks points that are not admissible.
-using PointCost = std::function<double(const Vec3&)>;
+/// Non-owning (vcrf/function_ref.h): bind it to a named callable.
+using PointCost = FunctionRef<double(const Vec3&)>;
 
 /// What a cost is, where it is the tool's touch along its axis, negated (cost(s) = -touch(s) plus a
 /// constant: the drop, the final check of a pose, the axial touch): a surface may then take the lowest

@@ -44,7 +44,7 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
     if (starts.empty()) return std::nullopt;
     AxialTouch out;
     out.evaluations = spent + static_cast<int>(scratch.ids.size());
-    const PointCost cost = [&](const Vec3& s) {
+    const auto cost = [&](const Vec3& s) {
       ++out.evaluations;
       return -frame.touch(cutter, s);
     };
@@ -81,7 +81,7 @@ std::optional<AxialTouch> touch_along_axis(const ExactSurface& exact, const Cutt
 SurfacePoint closest_along_axis(const PartSurface& exact, const Cutter& cutter, const ToolPosition& pos,
                                 const SurfacePoint& near, double stop_mm, int& evaluations) {
   const ToolFrame frame(cutter, pos);
-  const PointCost cost = [&](const Vec3& s) {
+  const auto cost = [&](const Vec3& s) {
     ++evaluations;
     return -frame.touch(cutter, s);
   };

@@ -19,7 +19,7 @@ constexpr int kLineSearchHalvings = 6;        // a Newton step is halved at most
 constexpr int kMaxCompassRounds = 100'000;
 
 struct Search {
-  const std::function<double(const Vec2&)>& f;
+  ParamCost f;
   const LocalSearchOptions& opt;
   LocalSearchResult r;
   std::array<double, kStallMoves> recent{};  // values after the last accepted moves (ring)
@@ -169,7 +169,7 @@ struct Search {
 
 }  // namespace
 
-LocalSearchResult local_minimize(const std::function<double(const Vec2&)>& f, const Vec2& start,
+LocalSearchResult local_minimize(ParamCost f, const Vec2& start,
                                  const LocalSearchOptions& opt) {
   Search s{f, opt, {}};
   s.r.x = start;

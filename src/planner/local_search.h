@@ -2,8 +2,7 @@
 // Newton steps on finite differences that converge quadratically where the cost is smooth.
 #pragma once
 
-#include <functional>
-
+#include "vcrf/function_ref.h"
 #include "vcrf/geometry.h"
 
 namespace vcrf {
@@ -26,8 +25,9 @@ struct LocalSearchOptions {
   /// flat, curved valleys of near-conforming contacts a compass search would crawl for ever while
   /// gaining nothing that matters. 0 disables it.
   double value_tolerance = 0;
-  /// Optional: checked at every accepted point; a true answer ends the search there.
-  std::function<bool(const Vec2&)> abort_at;
+  /// Optional: checked at every accepted point; a true answer ends the search there. Non-owning: bind
+  /// it to a named callable that outlives the search.
+  FunctionRef<bool(const Vec2&)> abort_at;
 };
 
 /// Minimises f from `start`. The result is never worse than f(start).
@@ -39,7 +39,10 @@ struct LocalSearchOptions {
 /// improvement and on along that move while it pays (doubling the step after two successes in a row),
 /// or halves the step; Newton is tried again each time the step has shrunk sixteenfold. Infinite
 /// values mark inadmissible points.
-[[nodiscard]] LocalSearchResult local_minimize(const std::function<double(const Vec2&)>& f, const Vec2& start,
+/// The cost of a point of the box (non-owning, vcrf/function_ref.h).
+using ParamCost = FunctionRef<double(const Vec2&)>;
+
+[[nodiscard]] LocalSearchResult local_minimize(ParamCost f, const Vec2& start,
                                                const LocalSearchOptions& options);
 
 }  // namespace vcrf

@@ -112,7 +112,18 @@ std::vector<std::size_t> pass_runs(const std::vector<FootprintPoint>& footprint)
 
 }  // namespace
 
-/// Scratch for planning positions one after another, reused so that the hot loop does not allocate.
+/// A start of one sense's searches (Planner::Impl::search_sense).
+struct SenseStart {
+  int face;
+  Vec2 param;
+  bool polar;         // in polar coordinates about P (P's face only)
+  double cost, rise;  // the start's own cost and rise (DiscreteMinimum)
+  bool first;         // the previous position's Q: searched first, not out of the budget
+};
+
+/// Scratch for planning positions one after another, reused so that the hot loop does not allocate
+/// once every vector has grown to its largest (the searches' and the polishing's own scratch aside:
+/// on a mesh, polishing keeps its edge and facet answers per call).
 struct Planner::Workspace {
   std::vector<int> ids;             // samples selected by the shadow index
   std::vector<double> cost;         // cost of each of them
@@ -125,6 +136,11 @@ struct Planner::Workspace {
   PassMemory memory;                // the previous position of the pass being planned (warm starts)
   PoseCheckScratch check;           // for the final interference check
   AxialTouchScratch oriented;       // for the drop along an orientation policy's axis
+  std::vector<DiscreteMinimum> minima;  // the starts of the drop's or of a sense's searches
+  std::vector<PolarStart> polar;    // a sense's polar starts about P
+  PolarScratch polar_grid;          // their grid
+  std::vector<SenseStart> from_list;  // a sense's starts, in the order searched
+  std::vector<Vec3> ends, found;    // where a sense's searches ended; its separate contacts (warm)
   explicit Workspace(int samples) : by_sample(samples, kInf) {}
 };
 
@@ -209,9 +225,11 @@ struct Planner::Impl {
   SenseOutcome search_sense(int sense, const PivotFrame& frame, const SurfacePoint& p, bool smooth_at_p,
                             double known_limit, bool warm, const std::optional<SurfacePoint>& warm_q,
                             Workspace& work) const;
-  /// Starts for local searches: the discrete local minima of work.cost over work.ids, best first.
-  std::vector<DiscreteMinimum> starts(Workspace& work, int count) const {
-    return discrete_local_minima_with_rise(work.ids, work.cost, neighbours, work.by_sample, count);
+  /// Starts for local searches: the discrete local minima of work.cost over work.ids, best first, into
+  /// work.minima.
+  const std::vector<DiscreteMinimum>& starts(Workspace& work, int count) const {
+    discrete_local_minima_with_rise(work.ids, work.cost, neighbours, work.by_sample, count, work.minima);
+    return work.minima;
   }
 };
 
@@ -315,22 +333,17 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   const PointCost cost_fn = turn;
   // Starts whose basin an earlier search already ended in are skipped, so that the searches spent are
   // on distinct basins; ends in P's neighbourhood do not count, P's cone spans many basins' starts.
-  std::vector<Vec3> ends;
+  std::vector<Vec3>& ends = work.ends;
+  ends.clear();
   // P's neighbourhood is scanned on a polar grid of its own, whatever the samples there say.
-  struct Start {
-    int face;
-    Vec2 param;
-    bool polar;         // in polar coordinates about P (P's face only)
-    double cost, rise;  // the start's own cost and rise (DiscreteMinimum)
-    bool first;         // the previous position's Q: searched first, not out of the budget
-  };
-  std::vector<Start> from_list;
+  std::vector<SenseStart>& from_list = work.from_list;
+  from_list.clear();
   const auto near_p = [&](int face, const Vec3& at) { return face == p.face && (at - p.p).norm() < polar_zone_mm; };
   if (warm_q) from_list.push_back({warm_q->face, warm_q->param, near_p(warm_q->face, warm_q->p), -kInf, kInf, true});
   const PolarGrid grid = smooth_at_p ? kPolarSmooth : kPolarRough;
-  for (const PolarStart& g :
-       polar_starts_with_rise(surface, p, cost_fn, near_p_mm, polar_zone_mm, grid.radii, grid.angles, grid.starts))
-    from_list.push_back({p.face, g.param, true, g.cost, g.rise, false});
+  polar_starts_with_rise(surface, p, cost_fn, near_p_mm, polar_zone_mm, grid.radii, grid.angles, grid.starts,
+                         work.polar_grid, work.polar);
+  for (const PolarStart& g : work.polar) from_list.push_back({p.face, g.param, true, g.cost, g.rise, false});
   for (const DiscreteMinimum& m : starts(work, kStartsOffered * opt.starts_per_search)) {
     const int face = samples.face_of(m.id);
     from_list.push_back({face, samples.params[m.id], near_p(face, samples.points[m.id]), m.cost, m.rise, false});
@@ -345,7 +358,8 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   // Warm: the separate contacts found so far. A start within kSameRegionSpacings of one is in that
   // contact's region: the many discrete minima along one long, flat valley (a nearly conforming
   // contact) would each end where the first search ended.
-  std::vector<Vec3> found;
+  std::vector<Vec3>& found = work.found;
+  found.clear();
   const auto in_found_region = [&](const Vec3& at) {
     return std::any_of(found.begin(), found.end(), [&](const Vec3& e) {
       return (e - at).norm() < kSameRegionSpacings * samples.spacing_mm;
@@ -519,7 +533,7 @@ void Planner::Impl::final_check(const Vec2& xy, PositionKind kind, PositionRepor
         // The point that stopped the turn, moved to where it comes closest to the tool: a second contact
         // when it is separate from P and touches to the tolerance.
         const ToolFrame at(cutter, pos);
-        const PointCost closeness = [&](const Vec3& x) { return -at.touch(cutter, x); };
+        const auto closeness = [&](const Vec3& x) { return -at.touch(cutter, x); };
         const AxialTouchShape shape = at.shape(cutter);
         const SurfacePoint q = surface.polish(
             search_in_parameters(surface, blocker.face, blocker.param, closeness, step_stop_mm, kDropSettle).at,
@@ -642,7 +656,8 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   // The best sample starts (it lies within a cell of the touch, nearer than the previous position's P,
   // a forward step away); warm, the others only where their basin lies away from the contact found
   // and its samples leave room for a higher touch.
-  for (const DiscreteMinimum& m : found ? std::vector<DiscreteMinimum>{} : starts(work, opt.starts_per_search)) {
+  if (found) work.minima.clear();
+  for (const DiscreteMinimum& m : found ? work.minima : starts(work, opt.starts_per_search)) {
     const bool same_basin = (samples.points[m.id] - p.p).norm() < kSameBasinSpacings * samples.spacing_mm;
     if (warm && centre_z > -kInf && (same_basin || !may_improve(m.cost, m.rise, -centre_z, 0))) continue;
     search_drop(samples.face_of(m.id), samples.params[m.id]);

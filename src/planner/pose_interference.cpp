@@ -43,7 +43,7 @@ PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutt
       out.point = SurfacePoint{samples.points[id], samples.params[id], false, samples.face_of(id)};
     }
   }
-  const PointCost cost = [&](const Vec3& s) {
+  const auto cost = [&](const Vec3& s) {
     ++out.evaluations;
     return -frame.touch(cutter, s);
   };

@@ -29,11 +29,10 @@ SurfaceSearchResult search_in_parameters(const PartSurface& surface, int face, c
   opt.step = d.cell;
   opt.stop_fraction = stop_mm / d.cell_mm;
   opt.value_tolerance = value_tolerance;
-  if (zone_radius_mm > 0) {
-    opt.abort_at = [&](const Vec2& uv) {
-      return (surface.point(face, uv) - zone_centre).squaredNorm() < zone_radius_mm * zone_radius_mm;
-    };
-  }
+  const auto in_zone = [&](const Vec2& uv) {
+    return (surface.point(face, uv) - zone_centre).squaredNorm() < zone_radius_mm * zone_radius_mm;
+  };
+  if (zone_radius_mm > 0) opt.abort_at = in_zone;
   const LocalSearchResult r = local_minimize([&](const Vec2& uv) { return cost_at(surface, face, uv, cost); }, start, opt);
   SurfaceSearchResult out;
   out.at = surface.at(face, r.x);
@@ -68,13 +67,15 @@ Vec2 polar_param(const ParamDomain& d, const SurfacePoint& centre, double tau, d
 
 }  // namespace
 
-std::vector<PolarStart> polar_starts_with_rise(const PartSurface& surface, const SurfacePoint& centre,
-                                               const PointCost& cost, double r_min_mm, double r_max_mm, int radii,
-                                               int angles, int count) {
+void polar_starts_with_rise(const PartSurface& surface, const SurfacePoint& centre, const PointCost& cost,
+                            double r_min_mm, double r_max_mm, int radii, int angles, int count, PolarScratch& scratch,
+                            std::vector<PolarStart>& out) {
   const ParamDomain d = surface.domain(centre.face);
   const double tau_min = std::log(r_min_mm / d.cell_mm), tau_max = std::log(r_max_mm / d.cell_mm);
-  std::vector<double> value(static_cast<size_t>(radii) * angles);
-  std::vector<Vec2> param(value.size());
+  std::vector<double>& value = scratch.value;
+  std::vector<Vec2>& param = scratch.param;
+  value.resize(static_cast<size_t>(radii) * angles);
+  param.resize(value.size());
   for (int i = 0; i < radii; ++i)
     for (int j = 0; j < angles; ++j) {
       const double tau = tau_min + (tau_max - tau_min) * i / std::max(radii - 1, 1);
@@ -82,12 +83,9 @@ std::vector<PolarStart> polar_starts_with_rise(const PartSurface& surface, const
       param[i * angles + j] = uv;
       value[i * angles + j] = cost_at(surface, centre.face, uv, cost);
     }
-  struct Minimum {
-    double value;
-    int at;
-    double rise;
-  };
-  std::vector<Minimum> minima;
+  using Minimum = PolarScratch::Minimum;
+  std::vector<Minimum>& minima = scratch.minima;
+  minima.clear();
   for (int i = 0; i < radii; ++i)
     for (int j = 0; j < angles; ++j) {
       const double v = value[i * angles + j];
@@ -106,9 +104,17 @@ std::vector<PolarStart> polar_starts_with_rise(const PartSurface& surface, const
     }
   std::sort(minima.begin(), minima.end(),
             [](const Minimum& a, const Minimum& b) { return a.value < b.value || (a.value == b.value && a.at < b.at); });
-  std::vector<PolarStart> out;
+  out.clear();
   for (int k = 0; k < std::min(count, static_cast<int>(minima.size())); ++k)
     out.push_back({param[minima[k].at], minima[k].value, minima[k].rise});
+}
+
+std::vector<PolarStart> polar_starts_with_rise(const PartSurface& surface, const SurfacePoint& centre,
+                                               const PointCost& cost, double r_min_mm, double r_max_mm, int radii,
+                                               int angles, int count) {
+  PolarScratch scratch;
+  std::vector<PolarStart> out;
+  polar_starts_with_rise(surface, centre, cost, r_min_mm, r_max_mm, radii, angles, count, scratch, out);
   return out;
 }
 
@@ -148,7 +154,8 @@ SurfaceSearchResult search_around(const PartSurface& surface, const SurfacePoint
   opt.stop_fraction = stop_mm / (r_max_mm * 0.75);
   opt.value_tolerance = value_tolerance;
   const double slack = 0.05;  // in tau: within 5 % of the bound in radius
-  if (stop_at_centre) opt.abort_at = [&](const Vec2& polar) { return polar.x() < tau_min + slack; };
+  const auto at_centre = [&](const Vec2& polar) { return polar.x() < tau_min + slack; };
+  if (stop_at_centre) opt.abort_at = at_centre;
   const LocalSearchResult r = local_minimize(f, polar0, opt);
   SurfaceSearchResult out;
   out.at = surface.at(centre.face, param_at(r.x).cwiseMax(d.lo).cwiseMin(d.hi));

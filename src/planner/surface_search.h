@@ -54,6 +54,23 @@ struct PolarStart {
                                                              const PointCost& cost, double r_min_mm, double r_max_mm,
                                                              int radii, int angles, int count);
 
+/// The grid's values and minima, kept by a caller that plans many positions (no allocation once grown).
+struct PolarScratch {
+  struct Minimum {
+    double value;
+    int at;
+    double rise;
+  };
+  std::vector<double> value;
+  std::vector<Vec2> param;
+  std::vector<Minimum> minima;
+};
+
+/// The same into `out`, with the caller's scratch: does not allocate once `out` and `scratch` have grown.
+void polar_starts_with_rise(const PartSurface& surface, const SurfacePoint& centre, const PointCost& cost,
+                            double r_min_mm, double r_max_mm, int radii, int angles, int count, PolarScratch& scratch,
+                            std::vector<PolarStart>& out);
+
 /// Starts for search_around: `cost` on a polar grid about `centre` (radii log-spaced from r_min_mm to
 /// r_max_mm, `angles` directions), and the parameters of its `count` lowest discrete local minima (ring
 /// neighbours wrap round). Near a first contact on a mesh the costs run in narrow radial valleys that a

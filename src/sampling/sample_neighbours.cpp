@@ -27,9 +27,17 @@ std::vector<DiscreteMinimum> discrete_local_minima_with_rise(const std::vector<i
                                                              const std::vector<double>& cost,
                                                              const SampleNeighbours& neighbours,
                                                              std::vector<double>& by_sample, int count) {
+  std::vector<DiscreteMinimum> minima;
+  discrete_local_minima_with_rise(ids, cost, neighbours, by_sample, count, minima);
+  return minima;
+}
+
+void discrete_local_minima_with_rise(const std::vector<int>& ids, const std::vector<double>& cost,
+                                     const SampleNeighbours& neighbours, std::vector<double>& by_sample, int count,
+                                     std::vector<DiscreteMinimum>& minima) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < ids.size(); ++k) by_sample[ids[k]] = cost[k];
-  std::vector<DiscreteMinimum> minima;
+  minima.clear();
   for (size_t k = 0; k < ids.size(); ++k) {
     const double c = cost[k];
     if (!std::isfinite(c)) continue;
@@ -49,7 +57,6 @@ std::vector<DiscreteMinimum> discrete_local_minima_with_rise(const std::vector<i
     return a.cost < b.cost || (a.cost == b.cost && a.id < b.id);
   });
   if (static_cast<int>(minima.size()) > count) minima.resize(count);
-  return minima;
 }
 
 std::vector<int> discrete_local_minima(const std::vector<int>& ids, const std::vector<double>& cost,

@@ -38,6 +38,10 @@ struct DiscreteMinimum {
 [[nodiscard]] std::vector<DiscreteMinimum> discrete_local_minima_with_rise(
     const std::vector<int>& ids, const std::vector<double>& cost, const SampleNeighbours& neighbours,
     std::vector<double>& by_sample, int count);
+/// The same into `minima`: does not allocate once it has grown.
+void discrete_local_minima_with_rise(const std::vector<int>& ids, const std::vector<double>& cost,
+                                     const SampleNeighbours& neighbours, std::vector<double>& by_sample, int count,
+                                     std::vector<DiscreteMinimum>& minima);
 
 /// Samples among `ids` whose cost is lower than that of each neighbour in `ids` (ties broken by
 /// index), best first, at most `count`. `cost[k]` belongs to `ids[k]`; infinite costs never qualify.

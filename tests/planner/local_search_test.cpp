@@ -45,7 +45,8 @@ TEST(LocalSearch, ConvergesOnAKinkAndNeverReturnsWorseThanTheStart) {
 
 TEST(LocalSearch, StopsWhereTheAbortTestSaysSo) {
   LocalSearchOptions o = box(-1, 1, 0.1);
-  o.abort_at = [](const Vec2& x) { return x.norm() < 0.2; };
+  const auto near_origin = [](const Vec2& x) { return x.norm() < 0.2; };
+  o.abort_at = near_origin;
   const LocalSearchResult r = local_minimize([](const Vec2& x) { return x.squaredNorm(); }, Vec2(0.8, 0.8), o);
   EXPECT_TRUE(r.aborted);
   EXPECT_LT(r.x.norm(), 0.2);

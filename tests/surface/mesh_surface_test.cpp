@@ -139,7 +139,7 @@ TEST(MeshSurface, AnAxialTouchOverAFacetIsItsToolsSupportPoint) {
     const Vec3 centre = pose.tip + cutter.ri * pose.axis;
     const Vec3 helper = std::abs(pose.axis.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     const Vec3 pu = pose.axis.cross(helper).normalized(), pw = pose.axis.cross(pu);
-    const PointCost cost = [&](const Vec3& s) {
+    const auto cost = [&](const Vec3& s) {
       const Vec3 d = s - centre;
       return -touch_height(cutter, std::hypot(d.dot(pu), d.dot(pw)), d.dot(pose.axis));
     };
