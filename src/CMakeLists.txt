@@ -90,11 +90,14 @@ add_library(vcrf::core ALIAS vcrf_core)
 set_source_files_properties(surface/mesh_height_grid.cpp
   verify/mesh_verifier.cpp PROPERTIES COMPILE_OPTIONS "${VCRF_UNINSTRUMENTED_OPTIONS}")
 vcrf_precompile(vcrf_core)
-# The batch rays' AVX2 instance is compiled for AVX2 with FMA and called only where the CPU has them
-# (rays/ray_batch.cpp); its flags differ from the precompiled header's.
-set_source_files_properties(rays/ray_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma"
+# The batch rays' AVX2 instance is compiled for AVX2 and called only where the CPU has it
+# (rays/ray_batch.cpp). Neither instance contracts into fused multiply-adds, so both give the same bits;
+# -O2 even in a debug build (with the entry points flattened, nothing shared is emitted with AVX2).
+# Their flags differ from the precompiled header's.
+set_source_files_properties(rays/ray_batch_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off;-O2"
   SKIP_PRECOMPILE_HEADERS ON)
-set_source_files_properties(rays/ray_batch_sse2.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(rays/ray_batch_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-O2"
+  SKIP_PRECOMPILE_HEADERS ON)
 if(VCRF_UNINSTRUMENTED_OPTIONS)  # their flags differ from the precompiled header's
   set_source_files_properties(surface/mesh_height_grid.cpp
     verify/mesh_verifier.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

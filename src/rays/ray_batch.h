@@ -1,5 +1,5 @@
-// Rays of many surface points at once, structure-of-arrays in and out, vectorised (xsimd: AVX2 with
-// FMA where the CPU has it, else SSE2, chosen at run time):
+// Rays of many surface points at once, structure-of-arrays in and out, vectorised (xsimd: AVX2 where
+// the CPU has it, else SSE2, chosen at run time; both give the same bits):
 // - circular rays about one pivot frame (the samples' rays of a position, planner step 4): the closed
 //   form of fire_circular_ray (rays/circular_ray.h; docs/method.md, "Circular rays") lane by lane; the
 //   hit with the smallest turn in each sense is picked by pseudo-angle and only its angle computed;
@@ -41,7 +41,7 @@ struct AxialFrame {
 void touch_heights(const Cutter& cutter, const AxialFrame& frame, int n, const double* x, const double* y,
                    const double* z, double* out, RayInstructions instructions = RayInstructions::Best);
 
-/// The instruction set the batch rays use on this CPU ("avx2+fma" or "sse2").
+/// The instruction set the batch rays use on this CPU ("avx2" or "sse2").
 [[nodiscard]] const char* ray_batch_instruction_set();
 
 }  // namespace vcrf

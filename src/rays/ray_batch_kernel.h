@@ -1,7 +1,12 @@
-// The lane-by-lane closed forms of rays/ray_batch.h, for one xsimd architecture. Included
-// only by the per-architecture sources (ray_batch_{sse2,avx2}.cpp), which are compiled with
-// that architecture's flags: it uses nothing but xsimd (templates on the architecture, so no inline
-// function of another translation unit is compiled here with other instructions).
+// The lane-by-lane closed forms of rays/ray_batch.h, for one xsimd architecture. Instantiated only
+// by the per-architecture sources (ray_batch_{sse2,avx2}.cpp), which are compiled with that
+// architecture's flags and without contraction into fused multiply-adds (-ffp-contract=off): both
+// instances do the same operations in the same order, so they give the same bits, on any CPU
+// (tests/rays/ray_batch_test.cpp). ray_batch.cpp includes it for the declarations at the end only.
+// It uses nothing but xsimd (templates on the architecture), and the instances' entry points are
+// flattened (every call inlined into them, whatever the optimisation level), so that no inline
+// function shared with other translation units is emitted here with AVX2 instructions for the linker
+// to pick.
 #pragma once
 
 #include <xsimd/xsimd.hpp>
@@ -49,7 +54,8 @@ template <class B>
 B turn_of(const Best<B>& best, const typename B::batch_bool_type& inside, double max_turn) {
   constexpr double kInf = __builtin_inf();
   const B zero(0.0);
-  const B a = xsimd::atan2(best.cross, best.dot);
+  // xsimd's atan2(0, 0) is NaN where std::atan2's is 0 (a hit on the point itself).
+  const B a = xsimd::select(best.cross == zero && best.dot == zero, zero, xsimd::atan2(best.cross, best.dot));
   const B wrapped = xsimd::select(a < zero, a + B(2 * 3.14159265358979323846), a);
   const auto none = best.pseudo == B(kInf);
   const B t = xsimd::select(none || wrapped > B(max_turn), B(kInf), wrapped);

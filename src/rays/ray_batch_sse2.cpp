@@ -2,11 +2,11 @@
 #include "rays/ray_batch_kernel.h"
 
 namespace vcrf::ray_kernel {
-void fire_sse2(const Tool& c, int n, const double* x, const double* y, const double* s, double max_turn,
+__attribute__((flatten)) void fire_sse2(const Tool& c, int n, const double* x, const double* y, const double* s, double max_turn,
                double* positive, double* negative) {
   fire<xsimd::sse2>(c, n, x, y, s, max_turn, positive, negative);
 }
-void touch_sse2(const Tool& c, const Frame& f, int n, const double* x, const double* y, const double* z, double* out) {
+__attribute__((flatten)) void touch_sse2(const Tool& c, const Frame& f, int n, const double* x, const double* y, const double* z, double* out) {
   touch<xsimd::sse2>(c, f, n, x, y, z, out);
 }
 }  // namespace vcrf::ray_kernel

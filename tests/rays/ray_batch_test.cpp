@@ -3,7 +3,9 @@
 // a bull-nose's flat faces, turns beyond the maximum), and every batch length about the lane width.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 #include <string>
@@ -64,7 +66,7 @@ TEST(CircularRayBatch, EqualsTheScalarRayOnATorusAndABullnose) {
 TEST(CircularRayBatch, EveryBatchLengthAboutTheLaneWidth) {
   const Cutter cutter{CutterKind::Bullnose, 5.0, 2.0};
   for (int n = 0; n <= 19; ++n) expect_batch_matches_scalar(cutter, 2 * std::numbers::pi, n, 10 + n);
-  EXPECT_TRUE(std::string(ray_batch_instruction_set()) == "avx2+fma" ||
+  EXPECT_TRUE(std::string(ray_batch_instruction_set()) == "avx2" ||
               std::string(ray_batch_instruction_set()) == "sse2");
 }
 
@@ -113,6 +115,45 @@ TEST(TouchHeights, EqualTheScalarRayForAVerticalAndATiltedTool) {
   double h = 0;
   touch_heights(torus, AxialFrame::vertical(Vec2(1, 1)), 1, &x, &y, &z, &h);
   EXPECT_NEAR(h, touch_height(torus, std::hypot(4.5, 1.0), -1.0), 1e-14);
+}
+
+// The two instances give the same bits (no contraction into fused multiply-adds, the same operations
+// in the same order): a toolpath does not depend on whether the CPU has AVX2.
+TEST(RayBatch, TheAvx2AndSse2InstancesAgreeBitForBit) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> coord(-30, 30);
+  constexpr int kN = 4001;
+  std::vector<double> x(kN), y(kN), z(kN), a(kN), b(kN), c(kN), d(kN);
+  for (int k = 0; k < kN; ++k) x[k] = coord(rng), y[k] = coord(rng), z[k] = 0.5 * coord(rng);
+  const Vec3 axis = Vec3(0.2, 0.1, 1).normalized(), u = axis.cross(Vec3::UnitX()).normalized();
+  const AxialFrame frame{Vec3(1, 2, 3), axis, u, axis.cross(u)};
+  for (const CutterKind kind : {CutterKind::Torus, CutterKind::Bullnose}) {
+    const Cutter cutter{kind, 6.7, 6.0};
+    fire_circular_rays(cutter, kN, x.data(), y.data(), z.data(), 2.0, a.data(), b.data(), RayInstructions::Best);
+    fire_circular_rays(cutter, kN, x.data(), y.data(), z.data(), 2.0, c.data(), d.data(), RayInstructions::Sse2);
+    for (int k = 0; k < kN; ++k) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(a[k]), std::bit_cast<std::uint64_t>(c[k])) << "positive, point " << k;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(b[k]), std::bit_cast<std::uint64_t>(d[k])) << "negative, point " << k;
+    }
+    touch_heights(cutter, frame, kN, x.data(), y.data(), z.data(), a.data(), RayInstructions::Best);
+    touch_heights(cutter, frame, kN, x.data(), y.data(), z.data(), c.data(), RayInstructions::Sse2);
+    for (int k = 0; k < kN; ++k)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(a[k]), std::bit_cast<std::uint64_t>(c[k])) << "touch, point " << k;
+  }
+}
+
+// A point exactly on the tool whose only hit is itself: turn 0, as the scalar ray (xsimd's atan2(0, 0)
+// alone would give NaN).
+TEST(RayBatch, APointOnTheToolAtItsOwnHitTurnsZero) {
+  const Cutter cutter{CutterKind::Torus, 6.7, 6.0};
+  const double x = 0, y = 0, s = std::sqrt(cutter.ri * cutter.ri + 2 * cutter.ro * cutter.ri);
+  for (const RayInstructions ri : {RayInstructions::Best, RayInstructions::Sse2}) {
+    double p = -1, n = -1;
+    fire_circular_rays(cutter, 1, &x, &y, &s, 1.0, &p, &n, ri);
+    const CircularRayHit want = fire_circular_ray(cutter, PivotPoint{x, y, s});
+    EXPECT_EQ(p, want.positive);
+    EXPECT_EQ(n, want.negative);
+  }
 }
 
 }  // namespace
