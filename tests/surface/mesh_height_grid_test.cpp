@@ -200,5 +200,18 @@ TEST(MeshHeightGrid, TheTrianglesMeetingABoxAreThoseCgalFindsExactly) {
   }
 }
 
+// The grid's memory a triangle, beyond the mesh (issue 13: well under 100 B): at most 16 entries of
+// 4 bytes and a bucket start for every two triangles by construction; on a regular mesh a triangle's
+// box overlaps 2 to 4 buckets.
+TEST(MeshHeightGrid, ItsMemoryATriangleIsBounded) {
+  const TriangleMesh mesh = tessellate(paper_surface("convex"), 300, 300);
+  const MeshHeightGrid grid(mesh);
+  const double per_triangle = double(grid.memory_bytes()) / double(mesh.triangles.size());
+  RecordProperty("bytes_per_triangle", std::to_string(per_triangle));
+  EXPECT_LE(per_triangle, 4 * 16 + 4 / 2.0 + 1);
+  EXPECT_LE(per_triangle, 24) << "a regular mesh: 2 to 4 entries a triangle";
+  EXPECT_GE(per_triangle, 4);
+}
+
 }  // namespace
 }  // namespace vcrf
