@@ -11,7 +11,8 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 # Left out: the CLI scripts that plan whole parts with no hostile input (minutes under the sanitizers;
 # the unit tests cover the same code), the documented commands (docs_commands), the STEP/IGES CLI
 # script (its sample writer is not built here), and the unit tests of tests/sanitized-skip.txt (over
-# 0.3 s each in Release: whole plans, motions and simulations, 5-40x that here).
-cli='^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body|baselines|orientation)|docs_commands)$'
+# 0.3 s each in Release: whole plans, motions and simulations, 5-40x that here), and the allocation
+# count (vcrf_allocation_tests replaces operator new, which the sanitizers own: not built here).
+cli='^(cli_(end_to_end|mesh_end_to_end|post|plot|bench|sweep|parts|motion|scallop|compare|smooth_tolerance|verify_motion|body|baselines|orientation)|docs_commands|vcrf_allocation_tests_NOT_BUILT|PlanAllocation\..*)$'
 slow=$(grep -v '^#' tests/sanitized-skip.txt | paste -sd '|')
 ctest --test-dir build-asan --output-on-failure -j2 -E "$cli${slow:+|$slow}"
