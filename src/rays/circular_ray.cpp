@@ -4,6 +4,8 @@
 #include <limits>
 #include <numbers>
 
+#include "rays/ray_atan2.h"
+
 namespace vcrf {
 namespace {
 
@@ -72,7 +74,7 @@ CircularRayHit fire_circular_ray(const Cutter& c, const PivotPoint& p) {
     // The tool turning by +beta carries the point, in the tool's frame, from its angle phi to
     // phi - beta: beta is the angle from the hit to the point, atan2(hit x point, hit . point).
     const Vec2& h = hits[k];
-    const double from_hit = std::atan2(h.x() * p.y - h.y() * p.x, h.x() * p.x + h.y() * p.y);
+    const double from_hit = ray_atan2(h.x() * p.y - h.y() * p.x, h.x() * p.x + h.y() * p.y);
     out.positive = std::min(out.positive, wrap_two_pi(from_hit));
     out.negative = std::min(out.negative, wrap_two_pi(-from_hit));
   }
@@ -93,7 +95,7 @@ double fire_circular_ray(const Cutter& c, const PivotPoint& p, int sense) {
     const double pseudo = diamond_angle(dot, cross);
     if (pseudo < best_pseudo) best_pseudo = pseudo, best_dot = dot, best_cross = cross;
   }
-  return wrap_two_pi(std::atan2(best_cross, best_dot));
+  return wrap_two_pi(ray_atan2(best_cross, best_dot));
 }
 
 }  // namespace vcrf

@@ -6,12 +6,14 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <algorithm>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "rays/circular_ray.h"
+#include "rays/ray_atan2.h"
 #include "rays/ray_batch.h"
 #include "rays/vertical_ray.h"
 
@@ -154,6 +156,32 @@ TEST(RayBatch, APointOnTheToolAtItsOwnHitTurnsZero) {
     EXPECT_EQ(p, want.positive);
     EXPECT_EQ(n, want.negative);
   }
+}
+
+// The rays' atan2 against std::atan2 over every octant, the axes, tiny and huge ratios.
+TEST(RayAtan2, AgreesWithStdAtan2ToAFewUlp) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> coord(-1, 1), exponent(-30, 30);
+  double worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double y = coord(rng) * std::pow(10.0, exponent(rng) * (k % 3 == 0)), x = coord(rng);
+    const double want = std::atan2(y, x), got = ray_atan2(y, x);
+    worst = std::max(worst, std::abs(got - want) / std::max(std::abs(want), 1e-300));
+    ASSERT_NEAR(got, want, 4e-16 * std::max(1.0, std::abs(want))) << "y " << y << " x " << x;
+  }
+  for (const double a : {0.0, 1.0, -1.0}) {
+    for (const double b : {1.0, -1.0, 1e-300, -1e-300, 1e300}) {
+      if (a == 0) {
+        EXPECT_EQ(ray_atan2(a, b), std::atan2(a, b) == 0 || b < 0 ? std::atan2(a, b) : 0.0) << a << " " << b;
+      } else {
+        EXPECT_NEAR(ray_atan2(a, b), std::atan2(a, b), 4e-16 * std::abs(std::atan2(a, b))) << a << " " << b;
+        EXPECT_NEAR(ray_atan2(b, a), std::atan2(b, a), 4e-16 * std::max(1e-300, std::abs(std::atan2(b, a)))) << b << " " << a;
+      }
+    }
+  }
+  EXPECT_EQ(ray_atan2(0.0, 0.0), 0.0);
+  EXPECT_EQ(ray_atan2(-0.0, -0.0), 0.0);
+  RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
 }  // namespace
