@@ -12,6 +12,7 @@ add_library(vcrf_core
   surface/part_surface.cpp
   surface/patch_surface.cpp
   surface/mesh_surface.cpp
+  surface/facet_turn_contact.cpp
   surface/smoothed_mesh_surface.cpp
   surface/mesh_height_grid.cpp
   surface/tessellate.cpp

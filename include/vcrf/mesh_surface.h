@@ -38,13 +38,14 @@ class MeshSurface final : public PartSurface {
   /// Descends over the triangles near `at`: every vertex, the minimum along every edge and inside every
   /// facet within about one edge length, moving to the best and repeating until nothing improves. Each
   /// edge and facet is searched at most once per call (its answer is kept for later rounds).
-  /// With `axial`, a facet's inside is its tool's support point (closed form) where that lies inside it.
+  /// With a `shape`, a facet's inside is taken in closed form where one applies (the axial touch's
+  /// support point, the circular ray's first touch of the facet's plane).
   [[nodiscard]] SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm,
-                                    const AxialTouchShape* axial = nullptr) const override;
+                                    CostShape shape = {}) const override;
 
   /// Every vertex, the minimum along every edge and inside every facet within radius_mm of `at`.
   [[nodiscard]] SurfacePoint lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                         double stop_mm, const AxialTouchShape* axial = nullptr) const override;
+                                         double stop_mm, CostShape shape = {}) const override;
 
   [[nodiscard]] const TriangleMesh& mesh() const { return mesh_; }
   /// The triangle point(xy) lies on (the highest above (x, y)); -1 where there is none.

@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 
+#include "vcrf/cutter.h"
 #include "vcrf/function_ref.h"
 #include "vcrf/geometry.h"
 #include "vcrf/sample_set.h"
@@ -44,9 +45,35 @@ using PointCost = FunctionRef<double(const Vec3&)>;
 /// cost over one of its planar elements in closed form (the tool's support point, docs/meshes.md,
 /// "Closed-form facets"). The caller promises the cost is that touch.
 struct AxialTouchShape {
-  Vec3 centre;  ///< a point on the tool's axis
+  Vec3 centre;  ///< the axis's point in the insert-centre plane (cost = -touch; or any point on the axis
+                ///< where the cost is -touch plus a constant)
   Vec3 axis;    ///< unit, from the tip into the tool
   double ro = 0, ri = 0;
+  CutterKind kind = CutterKind::Torus;
+};
+
+/// What a cost is, where it is the circular ray's turn (the planner's tilt search, one sense): the
+/// smallest turn of the tool about its pivot axis that brings a point onto the tool, +infinity beyond
+/// `max_turn` and within `excluded_radius` of `excluded_centre` (the first contact's own ball). A surface
+/// may then take the lowest cost inside a planar element in closed form (the first turn at which the
+/// tool meets its plane, docs/meshes.md, "Closed-form facets"). The caller promises the cost is that turn.
+struct TurnTouchShape {
+  Vec3 origin;     ///< the pivot, the pseudo-insert centre O1
+  Vec3 e, t, a;    ///< the pivot frame: e from the axis towards O1, t the axis before the turn, a = e x t
+  double ro = 0, ri = 0;
+  int sense = 1;   ///< +1: the tool turns by +b (t' = t cos b - e sin b), -1: by -b
+  double max_turn = 0;
+  Vec3 excluded_centre;
+  double excluded_radius = 0;
+};
+
+/// Which closed form, if any, a polishing cost admits (at most one of the two is set).
+struct CostShape {
+  const AxialTouchShape* axial = nullptr;
+  const TurnTouchShape* turn = nullptr;
+  CostShape() = default;
+  CostShape(const AxialTouchShape* shape) : axial(shape) {}  // NOLINT: implicit, as the pointer was
+  CostShape(const TurnTouchShape* shape) : turn(shape) {}    // NOLINT
 };
 
 /// The contract: samples to fire rays from, and the exact surface behind them: one or more faces, each
@@ -101,19 +128,20 @@ class PartSurface {
   /// Where a cost is not smooth (on a mesh its minima sit on facets, edges or vertices, and a search in
   /// the parameters stalls on creases), improves a local search's result `at` on the surface's own
   /// elements until steps move less than `stop_mm`. Smooth surfaces return `at` as it is.
-  /// `axial`: where the cost is an axial touch, its tool (closed forms on planar elements); or nullptr.
+  /// `shape`: where the cost is an axial touch or a circular ray's turn, its tool (closed forms on
+  /// planar elements); or none.
   [[nodiscard]] virtual SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm,
-                                            const AxialTouchShape* axial = nullptr) const {
-    (void)cost, (void)stop_mm, (void)axial;
+                                            CostShape shape = {}) const {
+    (void)cost, (void)stop_mm, (void)shape;
     return at;
   }
 
   /// The lowest cost on the surface within radius_mm of `at`, looked for everywhere in that disk, not by
   /// descent: on a mesh every vertex, edge and facet there; on a smooth surface polish() of `at`.
   [[nodiscard]] virtual SurfacePoint lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                                 double stop_mm, const AxialTouchShape* axial = nullptr) const {
+                                                 double stop_mm, CostShape shape = {}) const {
     (void)radius_mm;
-    return polish(at, cost, stop_mm, axial);
+    return polish(at, cost, stop_mm, shape);
   }
 
   /// Where this surface stands in for another (a smooth surface fitted to a mesh), the one each planned

@@ -30,7 +30,7 @@ struct ToolFrame {
   /// The same frame for the batch rays (rays/ray_batch.h).
   [[nodiscard]] AxialFrame axial() const { return {centre, axis, u, w}; }
   /// The touch's shape, for a surface's closed forms (vcrf/part_surface.h).
-  [[nodiscard]] AxialTouchShape shape(const Cutter& cutter) const { return {centre, axis, cutter.ro, cutter.ri}; }
+  [[nodiscard]] AxialTouchShape shape(const Cutter& cutter) const { return {centre, axis, cutter.ro, cutter.ri, cutter.kind}; }
   /// Height along the axis, above the insert-centre plane, at which the tool moving along its axis
   /// touches s (-infinity where the axis-parallel ray through s misses the tool).
   [[nodiscard]] double touch(const Cutter& cutter, const Vec3& s) const {

@@ -331,6 +331,9 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
   };
   work.cost = work.turn[sense > 0 ? 0 : 1];  // the samples' own rays, fired once for both senses
   const PointCost cost_fn = turn;
+  // What `turn` is, for the closed forms of a mesh's facets (TurnTouchShape).
+  const TurnTouchShape turn_shape{frame.origin, frame.e, frame.t, frame.a, cutter.ro, cutter.ri, sense, max_tilt,
+                                  p.p, exclusion_mm};
   // Starts whose basin an earlier search already ended in are skipped, so that the searches spent are
   // on distinct basins; ends in P's neighbourhood do not count, P's cone spans many basins' starts.
   std::vector<Vec3>& ends = work.ends;
@@ -405,7 +408,7 @@ SenseOutcome Planner::Impl::search_sense(int sense, const PivotFrame& frame, con
     if (r.reached_outer) r = search_in_parameters(surface, r.at.face, r.at.param, cost_fn, step_stop_mm, tilt_settle);
     if (!r.reached_centre) r = search_across_edges(surface, r, cost_fn, step_stop_mm, tilt_settle);
     if (!r.reached_centre) {
-      r.at = surface.polish(r.at, cost_fn, step_stop_mm);
+      r.at = surface.polish(r.at, cost_fn, step_stop_mm, &turn_shape);
       r.value = turn(r.at.p);
     }
     if (!(r.value < kInf)) continue;
@@ -641,7 +644,7 @@ PositionReport Planner::Impl::plan_on_surface(const Vec2& xy, PositionKind kind,
   double centre_z = -kInf;
   SurfacePoint p;
   if (found) centre_z = found->centre_z, p = found->p;
-  const AxialTouchShape drop_shape{Vec3(xy.x(), xy.y(), 0), Vec3::UnitZ(), cutter.ro, cutter.ri};  // the vertical tool
+  const AxialTouchShape drop_shape{Vec3(xy.x(), xy.y(), 0), Vec3::UnitZ(), cutter.ro, cutter.ri, cutter.kind};  // the vertical tool
   const auto search_drop = [&](int face, const Vec2& from) {
     SurfaceSearchResult r = search_across_edges(
         surface, search_in_parameters(surface, face, from, drop_cost, step_stop_mm, kDropSettle), drop_cost,

@@ -9,6 +9,9 @@
 #include <unordered_map>
 
 #include "planner/local_search.h"
+#include "rays/vertical_ray.h"
+#include "surface/facet_turn_contact.h"
+#include "surface/line_minimum.h"
 #include "surface/mesh_height_grid.h"
 #include "vcrf/error.h"
 #include "iteration_limits.h"
@@ -107,69 +110,6 @@ MeshSurface::MeshSurface(TriangleMesh mesh, double spacing_mm) : mesh_(std::move
 
 namespace {
 
-/// The minimum of f on [a, b] from its best known point x (f(x) = fx), to `tol`: Brent's method
-/// (parabolic steps through the three best points, golden-section steps where a parabola would leave
-/// the bracket or not shrink it; Brent, "Algorithms for Minimization without Derivatives", ch. 5). A
-/// cost of +infinity (outside the tool's reach) makes the parabola undefined: those steps are golden.
-template <class F>
-std::pair<double, double> brent_minimum(F f, double a, double b, double x, double fx, double tol) {
-  constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt(5)) / 2
-  double w = x, v = x, fw = fx, fv = fx, d = 0, e = 0;
-  const double tol1 = 0.25 * tol, tol2 = 2 * tol1;
-  for (int it = 0; it < kMaxGoldenSectionSteps; ++it) {
-    const double m = 0.5 * (a + b);
-    if (std::abs(x - m) <= tol2 - 0.5 * (b - a)) break;  // the bracket is within tol about x
-    bool golden = true;
-    if (std::abs(e) > tol1) {
-      const double r = (x - w) * (fx - fv);
-      double q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
-      q = 2 * (q - r);
-      if (q > 0) p = -p;
-      q = std::abs(q);
-      const double last = e;
-      e = d;
-      if (std::abs(p) < std::abs(0.5 * q * last) && p > q * (a - x) && p < q * (b - x)) {
-        d = p / q;
-        if (x + d - a < tol2 || b - (x + d) < tol2) d = m > x ? tol1 : -tol1;
-        golden = false;
-      }
-    }
-    if (golden) {
-      e = x >= m ? a - x : b - x;
-      d = kGolden * e;
-    }
-    const double u = std::abs(d) >= tol1 ? x + d : x + (d > 0 ? tol1 : -tol1);
-    const double fu = f(u);
-    if (fu <= fx) {
-      (u >= x ? a : b) = x;
-      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
-    } else {
-      (u < x ? a : b) = u;
-      if (fu <= fw || w == x) {
-        v = w, fv = fw, w = u, fw = fu;
-      } else if (fu <= fv || v == x || v == w) {
-        v = u, fv = fu;
-      }
-    }
-  }
-  return {x, fx};
-}
-
-/// The minimum of f on [0, 1]: nine samples, then Brent's method about the best, to `tol`.
-template <class F>
-std::pair<double, double> minimize_on_unit_interval(F f, double tol) {
-  constexpr int kSeeds = 9;
-  double best_t = 0, best_v = f(0.0);
-  for (int k = 1; k <= kSeeds; ++k) {
-    const double t = double(k) / kSeeds, v = f(t);
-    if (v < best_v) best_v = v, best_t = t;
-  }
-  if (!std::isfinite(best_v)) return {best_t, best_v};  // no seed within reach
-  const double a = std::max(0.0, best_t - 1.0 / kSeeds), b = std::min(1.0, best_t + 1.0 / kSeeds);
-  const auto [t, v] = brent_minimum(f, a, b, best_t, best_v, tol);
-  return v < best_v ? std::pair{t, v} : std::pair{best_t, best_v};
-}
-
 /// A point of the mesh and its cost.
 struct Found {
   Vec3 point;
@@ -225,16 +165,51 @@ SupportContact facet_support_contact(const Vec3& a, const Vec3& b, const Vec3& c
   return {inside ? Kind::Inside : Kind::Outside, s};
 }
 
-/// The lowest cost inside the facet a, b, c: with `axial` the closed form where it applies, else
+/// The touch height of s (vertical_ray.h) under the axial tool, relative to its centre.
+double axial_touch(const AxialTouchShape& tool, const Vec3& s) {
+  const Vec3 d = s - tool.centre;
+  const double along = d.dot(tool.axis);
+  return touch_height(Cutter{tool.kind, tool.ro, tool.ri}, (d - along * tool.axis).norm(), along);
+}
+
+/// An upper bound of the axial touch over the segment p-q: its highest point along the axis plus the
+/// deepest that the tool's hull reaches below its insert-centre plane (Ri at the major radius and
+/// inside it, less beyond) over the segment's distances from the axis, which run from its closest
+/// approach to the farther end. -infinity where the whole segment is beyond the tool's reach.
+double edge_touch_bound(const Vec3& p, const Vec3& q, const AxialTouchShape& tool) {
+  const Vec3 dp = p - tool.centre, dq = q - tool.centre;
+  const double zp = dp.dot(tool.axis), zq = dq.dot(tool.axis);
+  const Vec3 rp = dp - zp * tool.axis, rq = dq - zq * tool.axis;  // across the axis
+  const Vec3 d = rq - rp;
+  const double dd = d.squaredNorm();
+  const double w = dd > 0 ? std::clamp(-rp.dot(d) / dd, 0.0, 1.0) : 0.0;
+  const double rho_min = (rp + w * d).norm(), rho_max = std::max(rp.norm(), rq.norm());
+  const double off = std::max(std::clamp(tool.ro, rho_min, rho_max) - tool.ro, 0.0);
+  if (off > tool.ri) return -std::numeric_limits<double>::infinity();
+  return std::max(zp, zq) + std::sqrt(tool.ri * tool.ri - off * off);
+}
+
+/// The lowest cost inside the facet a, b, c: with a `shape` the closed form where it applies, else
 /// searched in barycentric coordinates (s, t) with s, t >= 0, s + t <= 1, to `stop_mm`. Where the
-/// closed form's contact lies outside the facet, the facet's lowest cost is on its edges, which the
-/// callers search anyway; its first vertex stands in for it.
+/// closed form says no point inside is lower than the edges, the facet's lowest cost is on its edges,
+/// which the callers search anyway; its first vertex stands in for it.
 Found facet_lowest(const Vec3& a, const Vec3& b, const Vec3& c, const PointCost& cost, double stop_mm,
-                   const AxialTouchShape* axial) {
-  if (axial) {
-    const SupportContact contact = facet_support_contact(a, b, c, *axial);
+                   CostShape shape) {
+  if (shape.axial) {
+    const SupportContact contact = facet_support_contact(a, b, c, *shape.axial);
     if (contact.kind == SupportContact::Kind::Inside) return {contact.point, cost(contact.point)};
     if (contact.kind == SupportContact::Kind::Outside) return {a, cost(a)};
+  }
+  if (shape.turn) {
+    const FacetTurnContact contact = facet_turn_contact(a, b, c, *shape.turn);
+    if (contact.kind != FacetTurnContact::Kind::NoClosedForm) {
+      Found found = contact.kind == FacetTurnContact::Kind::Inside ? Found{contact.point, cost(contact.point)} : Found{a, cost(a)};
+      if (contact.reaches_excluded) {
+        const RimLowest rim = lowest_on_excluded_rim(a, b, c, *shape.turn, cost, stop_mm / shape.turn->excluded_radius);
+        if (rim.value < found.value) found = {rim.point, rim.value};
+      }
+      return found;
+    }
   }
   LocalSearchOptions opt;
   opt.step = Vec2(0.25, 0.25);
@@ -250,7 +225,7 @@ Found facet_lowest(const Vec3& a, const Vec3& b, const Vec3& c, const PointCost&
 }  // namespace
 
 SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, double stop_mm,
-                                 const AxialTouchShape* axial) const {
+                                 CostShape shape) const {
   Vec3 best = at.p;
   double best_v = cost(best);
   std::vector<int> near;
@@ -266,7 +241,7 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
     if (it == facet_found.end()) {
       const auto& t = mesh_.triangles[triangle];
       it = facet_found.emplace(triangle, facet_lowest(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]],
-                                                      cost, stop_mm, axial)).first;
+                                                      cost, stop_mm, shape)).first;
     }
     if (it->second.value < value) value = it->second.value, point = it->second.point;
   };
@@ -284,11 +259,20 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
     tree_->grid.triangles_meeting(Box3{best - Vec3::Constant(r), best + Vec3::Constant(r)}, near);
     Vec3 round_best = best;
     double round_v = best_v;
-    // Every vertex and the minimum along every edge near the best point...
+    // Every vertex and the minimum along every edge near the best point (with an axial touch, but
+    // the edges whose touch cannot rise above the best's: the cost is the negated touch plus a constant)...
+    double round_touch = shape.axial ? axial_touch(*shape.axial, round_best) : 0;
     for (const auto& id : near) {
       for (int k = 0; k < 3; ++k) {
+        if (shape.axial) {
+          const auto& t = mesh_.triangles[id];
+          if (edge_touch_bound(mesh_.vertices[t[k]], mesh_.vertices[t[(k + 1) % 3]], *shape.axial) <= round_touch) continue;
+        }
         const Found& e = edge_minimum(id, k);
-        if (e.value < round_v) round_v = e.value, round_best = e.point;
+        if (e.value < round_v) {
+          round_v = e.value, round_best = e.point;
+          if (shape.axial) round_touch = axial_touch(*shape.axial, round_best);
+        }
       }
     }
     // ... and inside the facet under it; once vertices and edges gain nothing, inside every facet near.
@@ -308,7 +292,7 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
 }
 
 SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                      double stop_mm, const AxialTouchShape* axial) const {
+                                      double stop_mm, CostShape shape) const {
   Vec3 best = at.p;
   double best_v = cost(best);
   const Vec3& c = at.p;
@@ -317,7 +301,16 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
   const auto keep = [&](const Found& f) {
     if (f.value < best_v) best_v = f.value, best = f.point;
   };
-  // Every edge of those triangles once (from its lower vertex, as polish searches it), then every inside.
+  // With an axial touch every inside first (closed forms), so that the edges whose touch cannot rise
+  // above the best's are skipped; then every edge of those triangles once (from its lower vertex, as
+  // polish searches it), then, without one, every inside.
+  const auto insides = [&] {
+    for (const auto& id : near) {
+      const auto& t = mesh_.triangles[static_cast<size_t>(id)];
+      keep(facet_lowest(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], cost, stop_mm, shape));
+    }
+  };
+  if (shape.axial) insides();
   std::vector<std::pair<int, int>> edges;
   edges.reserve(3 * near.size());
   for (const auto& id : near) {
@@ -326,11 +319,12 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  for (const auto& [lo, hi] : edges) keep(edge_lowest(mesh_.vertices[lo], mesh_.vertices[hi], cost, stop_mm));
-  for (const auto& id : near) {
-    const auto& t = mesh_.triangles[static_cast<size_t>(id)];
-    keep(facet_lowest(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], cost, stop_mm, axial));
+  for (const auto& [lo, hi] : edges) {
+    if (shape.axial && edge_touch_bound(mesh_.vertices[lo], mesh_.vertices[hi], *shape.axial) <= axial_touch(*shape.axial, best))
+      continue;
+    keep(edge_lowest(mesh_.vertices[lo], mesh_.vertices[hi], cost, stop_mm));
   }
+  if (!shape.axial) insides();
   SurfacePoint out = at;
   out.p = best;
   out.param = best.head<2>();

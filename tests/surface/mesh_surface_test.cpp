@@ -148,7 +148,7 @@ TEST(MeshSurface, AnAxialTouchOverAFacetIsItsToolsSupportPoint) {
     for (int i = 0; i <= kN; ++i)
       for (int j = 0; i + j <= kN; ++j) scan = std::min(scan, cost(a + (b - a) * (double(i) / kN) + (c - a) * (double(j) / kN)));
     if (!std::isfinite(scan)) continue;
-    const AxialTouchShape shape{centre, pose.axis, cutter.ro, cutter.ri};
+    const AxialTouchShape shape{centre, pose.axis, cutter.ro, cutter.ri, cutter.kind};
     const SurfacePoint from{a, a.head<2>(), false, 0};
     const SurfacePoint closed = surface.lowest_near(from, cost, 50, 1e-7, &shape);
     const SurfacePoint searched = surface.lowest_near(from, cost, 50, 1e-7);
