@@ -10,6 +10,7 @@
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
 #include "vcrf/tessellate.h"
+#include "planner/axial_clearance.h"
 #include "rays/vertical_ray.h"
 #include "vcrf/verifier.h"
 
@@ -161,6 +162,42 @@ TEST(MeshSurface, AnAxialTouchOverAFacetIsItsToolsSupportPoint) {
     if (bary.minCoeff() > 1e-6 && bary.sum() < 1 - 1e-6) ++inside;
   }
   EXPECT_GT(inside, 20);
+}
+
+// lowest_near with an axial touch skips the edges whose touch cannot rise above the best's (a bound from
+// the edge's highest point and its distances from the axis). On a coarse, ridged grid mesh, where the
+// highest touch often lies on an edge or a vertex, it must find the same touch as the search of every
+// edge without the shape, for both cutters and tilted tools.
+TEST(MeshSurface, SkippingEdgesThatCannotRiseAboveTheBestTouchLosesNoTouch) {
+  const TriangleMesh mesh = grid_mesh([](double x, double y) { return 2 * std::abs(std::sin(0.4 * x)) + 0.3 * std::cos(0.7 * y); },
+                                      -20, 20, -20, 20, 16);
+  const MeshSurface surface(mesh, 0.5);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int on_edges = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const Cutter cutter{trial % 2 ? CutterKind::Bullnose : CutterKind::Torus, 4 + 3 * std::abs(u(rng)), 1 + 3 * std::abs(u(rng))};
+    ToolPosition pose;
+    pose.axis = trial < 40 ? Vec3::UnitZ() : Vec3(0.4 * u(rng), 0.4 * u(rng), 1).normalized();
+    pose.tip = Vec3(10 * u(rng), 10 * u(rng), 3 + u(rng));
+    const ToolFrame frame(cutter, pose);
+    const auto cost = [&](const Vec3& s) { return -frame.touch(cutter, s); };
+    const AxialTouchShape shape = frame.shape(cutter);
+    const SurfacePoint from{surface.point(pose.tip.head<2>()), pose.tip.head<2>(), false, 0};
+    const SurfacePoint pruned = surface.lowest_near(from, cost, cutter.ro + cutter.ri, 1e-7, &shape);
+    const SurfacePoint every = surface.lowest_near(from, cost, cutter.ro + cutter.ri, 1e-7);
+    EXPECT_LE(cost(pruned.p), cost(every.p) + 1e-9) << "trial " << trial;
+    // The highest touch on an edge (off every facet's inside): the case the skipping decides.
+    const int under = surface.triangle_under(every.p.head<2>());
+    if (under >= 0) {
+      const auto& t = mesh.triangles[under];
+      const Eigen::Matrix<double, 3, 2> e =
+          (Eigen::Matrix<double, 3, 2>() << mesh.vertices[t[1]] - mesh.vertices[t[0]], mesh.vertices[t[2]] - mesh.vertices[t[0]]).finished();
+      const Vec2 bary = e.colPivHouseholderQr().solve(every.p - mesh.vertices[t[0]]);
+      if (bary.minCoeff() < 1e-6 || bary.sum() > 1 - 1e-6) ++on_edges;
+    }
+  }
+  EXPECT_GT(on_edges, 20);
 }
 
 }  // namespace
