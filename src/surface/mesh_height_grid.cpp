@@ -1,7 +1,6 @@
 #include "surface/mesh_height_grid.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,20 +23,15 @@ constexpr int kMaxBucketsPerDirection = 1 << 14;
 
 Point2 xy_of(const Vec3& v) { return {v.x(), v.y()}; }
 
-Kernel::Point_3 cgal_point(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-/// The point at (x, y) of the non-vertical triangle abc, (x, y) inside it (exactly): the vertical line
-/// met with the triangle's supporting plane, by the very construction CGAL's ray-triangle intersection
-/// uses, so that the answer is bit for bit the AABB-tree ray cast's (MeshSurface's results depend on
-/// round-off in places, and this keeps them unchanged). Not clamped to the triangle's heights, for the
-/// same reason: at a vertex it may lie an ulp or so beyond them, as the ray cast's did.
-Vec3 point_in(const Vec3& a, const Vec3& b, const Vec3& c, double x, double y, double z_start) {
-  const Kernel::Ray_3 ray(Kernel::Point_3(x, y, z_start), Kernel::Direction_3(0, 0, -1));
-  const Kernel::Line_3 line = ray.supporting_line();
-  const auto hit = CGAL::intersection(line, Kernel::Plane_3(cgal_point(a), cgal_point(b), cgal_point(c)));
-  const Kernel::Point_3* p = hit ? boost::get<Kernel::Point_3>(&*hit) : nullptr;
-  if (p == nullptr) return {x, y, std::max({a.z(), b.z(), c.z()})};  // not met: only for a plane that is vertical
-  return {p->x(), p->y(), p->z()};
+/// The height at (x, y) of the non-vertical triangle abc, (x, y) inside it: its barycentric coordinates
+/// in XY weight the corners' heights, so that the answer stays within the triangle's heights however
+/// steep it is (a plane's equation divides by the normal's z instead).
+double height_in(const Vec3& a, const Vec3& b, const Vec3& c, double x, double y) {
+  const double bx = b.x() - a.x(), by = b.y() - a.y(), cx = c.x() - a.x(), cy = c.y() - a.y();
+  const double px = x - a.x(), py = y - a.y();
+  const double area = bx * cy - by * cx;
+  const double wb = (px * cy - py * cx) / area, wc = (bx * py - by * px) / area;
+  return a.z() + wb * (b.z() - a.z()) + wc * (c.z() - a.z());
 }
 
 /// The highest point at (x, y) of the vertical triangle abc (its XY projection a segment), or -inf where
@@ -65,13 +59,12 @@ double height_on_vertical(const Vec3& a, const Vec3& b, const Vec3& c, double x,
 }  // namespace
 
 MeshHeightGrid::MeshHeightGrid(const TriangleMesh& mesh) : mesh_(mesh) {
-  const Box3 box = mesh.bounds();  // as MeshSurface's: the same start above the mesh, the same answers
+  const Box3 box = mesh.bounds();
   if (mesh.triangles.empty()) {
     first_.assign(2, 0);
     return;
   }
   lo_ = box.min.head<2>();
-  z_start_ = box.max.z() + 1 + std::abs(box.max.z()) * 1e-6;
   hi_ = box.max.head<2>();
   const Vec2 size = hi_ - lo_;
   const double triangles = static_cast<double>(mesh.triangles.size());
@@ -186,7 +179,6 @@ std::optional<MeshHeightGrid::Hit> MeshHeightGrid::top(double x, double y) const
   const size_t bucket = static_cast<size_t>(column(x)) * ny_ + row(y);
   const Point2 p(x, y);
   double best = -std::numeric_limits<double>::infinity();
-  Vec2 best_xy(x, y);
   int best_triangle = -1;
   for (std::uint32_t e = first_[bucket]; e < first_[bucket + 1]; ++e) {
     const auto& t = mesh_.triangles[ids_[e]];
@@ -200,21 +192,18 @@ std::optional<MeshHeightGrid::Hit> MeshHeightGrid::top(double x, double y) const
     double z;
     if (turn == CGAL::COLLINEAR) {
       z = height_on_vertical(a, b, c, x, y);
-      if (z > best) best_xy = Vec2(x, y);
     } else {
       // Inside the closed triangle: no edge sees (x, y) on the side opposite the triangle.
       const CGAL::Orientation outside = CGAL::opposite(turn);
       if (CGAL::orientation(pa, pb, p) == outside || CGAL::orientation(pb, pc, p) == outside ||
           CGAL::orientation(pc, pa, p) == outside)
         continue;
-      const Vec3 q = point_in(a, b, c, x, y, z_start_);
-      z = q.z();
-      if (z > best) best_xy = q.head<2>();
+      z = height_in(a, b, c, x, y);
     }
     if (z > best) best = z, best_triangle = ids_[e];
   }
   if (best_triangle < 0) return std::nullopt;
-  return Hit{Vec3(best_xy.x(), best_xy.y(), best), best_triangle};
+  return Hit{Vec3(x, y, best), best_triangle};
 }
 
 }  // namespace vcrf

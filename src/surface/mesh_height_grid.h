@@ -46,7 +46,6 @@ class MeshHeightGrid {
 
   const TriangleMesh& mesh_;
   Vec2 lo_{0, 0}, hi_{0, 0};
-  double z_start_ = 0;   // the vertical line's point above the mesh, as the ray cast's start
 
   Vec2 inv_cell_{0, 0};  // buckets per mm, per direction
   int nx_ = 1, ny_ = 1;
