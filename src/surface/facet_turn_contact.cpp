@@ -139,6 +139,45 @@ bool support_point(const TurnTouchShape& f, const Vec3& n, double cb, double sb,
   return true;
 }
 
+/// The turns, as u = tan(b / 2) in [0, u_max] ascending, at which the hull touches the plane n . x = plane
+/// from the side n (local coordinates): the sign changes of the quartic Q with H >= 0.
+int plane_touches(const TurnTouchShape& f, const Vec3& n, double plane, double u_max, std::array<double, 4>& out) {
+  // h(b) = n . C(b) - plane - Ri = a1 cos b + b1 sin b + c1, n . t(b) = a2 cos b + b2 sin b; times
+  // (1 + u^2) these are the quadratics H(u) and W(u) of u = tan(b / 2).
+  const double sense = f.sense;
+  const double a1 = -f.ro * n.x(), b1 = -f.ro * n.y() * sense, c1 = -plane - f.ri;
+  const double a2 = n.y(), b2 = -n.x() * sense;
+  const std::array<double, 3> h{a1 + c1, 2 * b1, c1 - a1}, w{a2, 2 * b2, -a2};
+  const double ro2 = f.ro * f.ro;
+  // Q(u) = H^2 + Ro^2 W^2 - Ro^2 (1 + u^2)^2: zero where the hull touches the plane, or where h < 0 (the
+  // squared equation's other branch, left out).
+  Polynomial q;
+  q.degree = 4;
+  q.c[0] = h[0] * h[0] + ro2 * (w[0] * w[0] - 1);
+  q.c[1] = 2 * h[0] * h[1] + ro2 * 2 * w[0] * w[1];
+  q.c[2] = h[1] * h[1] + 2 * h[0] * h[2] + ro2 * (w[1] * w[1] + 2 * w[0] * w[2] - 2);
+  q.c[3] = 2 * h[1] * h[2] + ro2 * 2 * w[1] * w[2];
+  q.c[4] = h[2] * h[2] + ro2 * (w[2] * w[2] - 1);
+  std::array<double, 4> roots;
+  const int count = sign_changes(q, 0, u_max, roots);
+  int kept = 0;
+  for (int k = 0; k < count; ++k)
+    if (h[0] + roots[k] * (h[1] + roots[k] * h[2]) >= 0) out[kept++] = roots[k];
+  return kept;
+}
+
+/// The hull's gap to the plane through a with unit normal `normal` before the turn, on the side the tool
+/// is on (the larger of the two sides' gaps), and that side's normal.
+double gap_before_turn(const TurnTouchShape& f, const Vec3& normal, const Vec3& a, Vec3& side) {
+  const double plane = normal.dot(a);
+  const Vec3 centre(-f.ro, 0, 0), axis(0, 1, 0);
+  const double across = (normal - normal.dot(axis) * axis).norm();
+  const double gap_plus = normal.dot(centre) - plane - f.ri - f.ro * across;
+  const double gap_minus = plane - normal.dot(centre) - f.ri - f.ro * across;
+  side = gap_plus >= gap_minus ? normal : Vec3(-normal);
+  return std::max(gap_plus, gap_minus);
+}
+
 }  // namespace
 
 FacetTurnContact facet_turn_contact(const Vec3& a_world, const Vec3& b_world, const Vec3& c_world,
@@ -161,16 +200,8 @@ FacetTurnContact facet_turn_contact(const Vec3& a_world, const Vec3& b_world, co
   // the rays' round-off decides. Where the plane cuts the tool instead, the facet's inside is clear of
   // the tool, or the drop would have risen.
   {
-    const double plane = normal.dot(a);
-    const Vec3 centre(-f.ro, 0, 0), axis(0, 1, 0);
-    const double across = (normal - normal.dot(axis) * axis).norm();
-    // The hull's gap to the plane on the side of +normal and of -normal.
-    const double gap_plus = normal.dot(centre) - plane - f.ri - f.ro * across;
-    const double gap_minus = plane - normal.dot(centre) - f.ri - f.ro * across;
-    const bool plus = gap_plus >= gap_minus;
-    const double gap = plus ? gap_plus : gap_minus;
-    if (gap < kTouchedBeforeTurn) {
-      const Vec3 n = plus ? normal : Vec3(-normal);
+    Vec3 n;
+    if (gap_before_turn(f, normal, a, n) < kTouchedBeforeTurn) {
       Vec3 s0;
       if (!support_point(f, n, 1, 0, s0)) return search;  // touched along the bottom circle
       // (The first contact's own touch, within the ball, is not a second one.)
@@ -186,27 +217,11 @@ FacetTurnContact facet_turn_contact(const Vec3& a_world, const Vec3& b_world, co
   for (const double side : {1.0, -1.0}) {
     const Vec3 n = side * normal;
     const double plane = n.dot(a);
-    // h(b) = n . C(b) - plane - Ri = a1 cos b + b1 sin b + c1, n . t(b) = a2 cos b + b2 sin b; times
-    // (1 + u^2) these are the quadratics H(u) and W(u) of u = tan(b / 2).
     const double sense = f.sense;
-    const double a1 = -f.ro * n.x(), b1 = -f.ro * n.y() * sense, c1 = -plane - f.ri;
-    const double a2 = n.y(), b2 = -n.x() * sense;
-    const std::array<double, 3> h{a1 + c1, 2 * b1, c1 - a1}, w{a2, 2 * b2, -a2};
-    const double ro2 = f.ro * f.ro;
-    // Q(u) = H^2 + Ro^2 W^2 - Ro^2 (1 + u^2)^2: zero where the hull touches the plane (or where h < 0,
-    // the squared equation's other root, left out below).
-    Polynomial q;
-    q.degree = 4;
-    q.c[0] = h[0] * h[0] + ro2 * (w[0] * w[0] - 1);
-    q.c[1] = 2 * h[0] * h[1] + ro2 * 2 * w[0] * w[1];
-    q.c[2] = h[1] * h[1] + 2 * h[0] * h[2] + ro2 * (w[1] * w[1] + 2 * w[0] * w[2] - 2);
-    q.c[3] = 2 * h[1] * h[2] + ro2 * 2 * w[1] * w[2];
-    q.c[4] = h[2] * h[2] + ro2 * (w[2] * w[2] - 1);
     std::array<double, 4> roots;
-    const int count = sign_changes(q, 0, u_max, roots);
+    const int count = plane_touches(f, n, plane, u_max, roots);
     for (int k = 0; k < count && roots[k] < best_u; ++k) {
       const double u = roots[k];
-      if (h[0] + u * (h[1] + u * h[2]) < 0) continue;  // h < 0: the plane is on the tool's far side
       const double d = 1 + u * u;
       const double cb = (1 - u * u) / d, sb = sense * 2 * u / d;
       Vec3 s;
