@@ -21,6 +21,9 @@ constexpr double kInsideSlack = 1e-12;
 /// before Brent's method refines the best.
 constexpr double kRimOutside = 1e-6;
 constexpr int kRimScan = 48;
+/// An arc of the rim inside the facet (between two crossings of its edges) is scanned at this many angles
+/// at least (and as densely as the whole circle's scan where it is longer).
+constexpr int kArcScan = 12;
 /// Newton steps at most per root (each piece is monotone and bracketed: bisection takes over).
 constexpr int kMaxRootSteps = 100;
 
@@ -197,8 +200,9 @@ FacetTurnContact facet_turn_contact(const Vec3& a_world, const Vec3& b_world, co
   normal /= area2;
   // Before the turn the tool is clear of the mesh (the drop is exact on it): a facet whose plane the tool
   // touches there (on the side the tool is on) at a point inside it is a second contact at turn 0, which
-  // the rays' round-off decides. Where the plane cuts the tool instead, the facet's inside is clear of
-  // the tool, or the drop would have risen.
+  // the rays' round-off decides: searched. So is, conservatively, a facet whose plane cuts the tool with
+  // the tool's deepest point beyond the plane over the facet; elsewhere a plane that cuts the tool leaves
+  // the facet's inside clear of it (or the drop would have risen), and the roots below decide.
   {
     Vec3 n;
     if (gap_before_turn(f, normal, a, n) < kTouchedBeforeTurn) {
@@ -253,14 +257,44 @@ RimLowest lowest_on_excluded_rim(const Vec3& a, const Vec3& b, const Vec3& c, co
     const Vec3 q = point(angle);
     return inside(a, b, c, q) ? cost(q) : kInf;
   };
-  double best_angle = 0, best = kInf;
-  for (int k = 0; k < kRimScan; ++k) {
-    const double angle = 2 * M_PI * k / kRimScan, v = on_rim(angle);
-    if (v < best) best = v, best_angle = angle;
+  // Where the circle crosses the facet's edges: between consecutive crossings it is inside the facet or
+  // outside it all along. However narrow the facet's angle at P, each arc inside is then scanned.
+  // At least kArcScan angles an arc, and at least kRimScan over the whole circle.
+  const auto arc_samples = [](double length) {
+    return std::max(kArcScan, static_cast<int>(std::ceil(kRimScan * length / (2 * M_PI) - 1e-9)));
+  };
+  std::array<double, 7> cuts;
+  int n = 0;
+  const Vec3* corners[3] = {&a, &b, &c};
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 p = *corners[k] - centre, d = *corners[(k + 1) % 3] - *corners[k];
+    const double qa = d.squaredNorm(), qb = 2 * d.dot(p), qc = p.squaredNorm() - radius * radius;
+    const double disc = qb * qb - 4 * qa * qc;
+    if (!(qa > 0) || !(disc >= 0)) continue;
+    for (const double sign : {-1.0, 1.0}) {
+      const double t = (-qb + sign * std::sqrt(disc)) / (2 * qa);
+      if (!(t >= 0 && t <= 1)) continue;
+      const Vec3 x = p + t * d;
+      const double angle = std::atan2(x.dot(w), x.dot(u));
+      cuts[n++] = angle < 0 ? angle + 2 * M_PI : angle;
+    }
+  }
+  std::sort(cuts.begin(), cuts.begin() + n);
+  if (n == 0) cuts[n++] = 0;  // all inside or all outside: one arc, the whole circle
+  cuts[n] = cuts[0] + 2 * M_PI;
+  double best_angle = 0, best = kInf, best_lo = 0, best_hi = 0;
+  for (int k = 0; k < n; ++k) {
+    const double lo = cuts[k], hi = cuts[k + 1], length = hi - lo;
+    if (!(length > 0) || !inside(a, b, c, point(lo + 0.5 * length))) continue;  // the arc outside the facet
+    for (int j = 0, count = arc_samples(length); j < count; ++j) {
+      const double angle = lo + (j + 0.5) / count * length, v = on_rim(angle);
+      if (v < best) best = v, best_angle = angle, best_lo = lo, best_hi = hi;
+    }
   }
   if (!(best < kInf)) return {a, kInf};
-  const double step = 2 * M_PI / kRimScan;
-  const auto [angle, value] = brent_minimum(on_rim, best_angle - step, best_angle + step, best_angle, best, tol_radians);
+  const double step = (best_hi - best_lo) / arc_samples(best_hi - best_lo);
+  const auto [angle, value] = brent_minimum(on_rim, std::max(best_lo, best_angle - step), std::min(best_hi, best_angle + step),
+                                            best_angle, best, tol_radians);
   return {point(angle), value};
 }
 

@@ -9,6 +9,8 @@
 
 #include "rays/circular_ray.h"
 #include "surface/facet_turn_contact.h"
+#include "support/grid_mesh.h"
+#include "vcrf/mesh_surface.h"
 
 namespace vcrf {
 namespace {
@@ -180,16 +182,96 @@ TEST(FacetTurnContact, APlaneAcrossTheAxisIsTouchedByTheFarRimAtTheClosedFormTur
       EXPECT_NEAR((contact.point - expected).norm(), 0, 1e-9) << "delta " << delta;
       const Vec3 d = contact.point - shape.origin;
       EXPECT_NEAR(fire_circular_ray(cutter, PivotPoint{d.dot(shape.e), d.dot(shape.t), d.dot(shape.a)}, 1), beta, 1e-9);
-      // The other sense lifts the far rim: the plane is met under P's side, or not at all.
+      // The other sense lifts the far side as much as it lowers the axis's tilt: the hull's lowest point
+      // stays delta above the plane (g(b) = delta for every b), so the plane is never met.
       shape.sense = -1;
-      const FacetTurnContact other = facet_turn_contact(a, b, c, shape);
-      if (other.kind == FacetTurnContact::Kind::Inside) {
-        const Vec3 o = other.point - shape.origin;
-        EXPECT_GT(o.x(), -cutter.ro) << "delta " << delta;
-      }
+      EXPECT_EQ(facet_turn_contact(a, b, c, shape).kind, FacetTurnContact::Kind::NoInteriorMinimum) << "delta " << delta;
       shape.sense = 1;
     }
   }
+}
+
+// A facet that reaches into the excluded ball with a narrow corner there (3 degrees, less than the rim
+// scan's step of 7.5): the rim's arc inside it is found between the circle's crossings of its edges, and
+// its lowest turn agrees with a dense scan of the arc.
+TEST(FacetTurnContact, TheExcludedBallsRimIsSearchedInsideANarrowCorner) {
+  const Cutter cutter{CutterKind::Torus, 6.7, 6.0};
+  TurnTouchShape shape;
+  shape.origin = Vec3(0, 0, 0);
+  shape.e = Vec3(1, 0, 0), shape.t = Vec3(0, 0, 1), shape.a = shape.e.cross(shape.t);
+  shape.ro = cutter.ro, shape.ri = cutter.ri, shape.sense = 1, shape.max_turn = 1;
+  shape.excluded_radius = 0.5;
+  const auto cost = [&](const Vec3& s) -> double {
+    if ((s - shape.excluded_centre).norm() < shape.excluded_radius) return INFINITY;
+    const double beta = fire_circular_ray(cutter, PivotPoint{s.dot(shape.e), s.dot(shape.t), s.dot(shape.a)}, 1);
+    return beta <= shape.max_turn ? beta : INFINITY;
+  };
+  int checked = 0;
+  for (const double heading : {0.1, 1.0, 2.0, 3.0, 4.0, 5.5}) {
+    // The corner under the far side of the tool, 0.5 mm below its bottom, in a plane across the axis.
+    const Vec3 apex(-2 * cutter.ro + 1, 0.3, -cutter.ri - 0.5);
+    shape.excluded_centre = apex;
+    const double opening = 3 * M_PI / 180;
+    const Vec3 b = apex + 20 * Vec3(std::cos(heading), std::sin(heading), 0);
+    const Vec3 c = apex + 20 * Vec3(std::cos(heading + opening), std::sin(heading + opening), 0);
+    const FacetTurnContact contact = facet_turn_contact(apex, b, c, shape);
+    EXPECT_TRUE(contact.reaches_excluded);
+    const RimLowest rim = lowest_on_excluded_rim(apex, b, c, shape, cost, 1e-9);
+    double scan = INFINITY;
+    for (int k = 0; k <= 20000; ++k) {
+      const double angle = heading + opening * k / 20000;
+      scan = std::min(scan, cost(apex + shape.excluded_radius * (1 + 1e-6) * Vec3(std::cos(angle), std::sin(angle), 0)));
+    }
+    if (!std::isfinite(scan)) continue;
+    ++checked;
+    ASSERT_TRUE(std::isfinite(rim.value)) << "heading " << heading;
+    EXPECT_LE(rim.value, scan + 1e-9) << "heading " << heading;
+    EXPECT_GE((rim.point - apex).norm(), shape.excluded_radius) << "outside the ball";
+    EXPECT_NEAR(rim.value, cost(rim.point), 1e-15);
+  }
+  EXPECT_GE(checked, 4);
+}
+
+// Through the mesh surface: lowest_near with the turn's shape (closed forms inside the facets, the rim of
+// the excluded ball about P) finds the neighbourhood's lowest turn at least as well as the barycentric
+// searches without it. The tool touches a coarse dome's apex P with the bottom of its insert (clear of
+// the dome elsewhere, as after the drop), pivots of random direction, both senses and cutters: the
+// lowest turns lie on the ball's rim or at vertices (a convex polyhedron), and P's own facets, whose
+// planes cut the tool at P's vertex, fall back to the search. This checks the wiring end to end; the
+// closed form's inside and the rim's arcs are checked against dense scans above.
+TEST(FacetTurnContact, AMeshNeighbourhoodsLowestTurnIsNoWorseWithTheClosedForm) {
+  const TriangleMesh mesh = test::grid_mesh([](double x, double y) { return -0.03 * (x * x + 0.5 * y * y); }, -15, 15, -15, 15, 6);
+  const MeshSurface surface(mesh, 0.5);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int compared = 0, on_rim = 0;
+  const Vec3 p(0, 0, 0);  // the apex, a vertex of the mesh
+  for (int trial = 0; trial < 60; ++trial) {
+    const Cutter cutter{trial % 2 ? CutterKind::Bullnose : CutterKind::Torus, 4 + 2 * std::abs(u(rng)), 2 + 3 * std::abs(u(rng))};
+    TurnTouchShape shape;
+    shape.t = Vec3::UnitZ();
+    shape.e = Vec3(u(rng), u(rng), 0).normalized();
+    shape.a = shape.e.cross(shape.t);
+    shape.origin = p + cutter.ri * shape.t;
+    shape.ro = cutter.ro, shape.ri = cutter.ri, shape.sense = trial % 4 < 2 ? 1 : -1, shape.max_turn = 0.8;
+    shape.excluded_centre = p, shape.excluded_radius = trial % 3 ? 1e-3 : 0.3;
+    const auto cost = [&](const Vec3& s) -> double {
+      if ((s - shape.excluded_centre).norm() < shape.excluded_radius) return INFINITY;
+      const Vec3 d = s - shape.origin;
+      const double beta = fire_circular_ray(cutter, PivotPoint{d.dot(shape.e), d.dot(shape.t), d.dot(shape.a)}, shape.sense);
+      return beta <= shape.max_turn ? beta : INFINITY;
+    };
+    const Vec2 from_xy = -3 * shape.e.head<2>();
+    const SurfacePoint from{surface.point(from_xy), from_xy, false, 0};
+    const SurfacePoint with = surface.lowest_near(from, cost, 12, 1e-7, &shape);
+    const SurfacePoint without = surface.lowest_near(from, cost, 12, 1e-7);
+    if (!std::isfinite(cost(without.p))) continue;
+    ++compared;
+    EXPECT_LE(cost(with.p), cost(without.p) + 1e-7) << "trial " << trial;
+    if ((with.p - p).norm() < 1.01 * shape.excluded_radius) ++on_rim;
+  }
+  EXPECT_GE(compared, 25);
+  EXPECT_GT(on_rim, 3) << "neighbourhoods whose lowest turn is on the excluded ball's rim";
 }
 
 }  // namespace
