@@ -172,6 +172,10 @@ double axial_touch(const AxialTouchShape& tool, const Vec3& s) {
   return touch_height(Cutter{tool.kind, tool.ro, tool.ri}, (d - along * tool.axis).norm(), along);
 }
 
+/// The bound's distance from the axis is taken this much (mm) nearer the major radius: far more than the
+/// round-off of a distance of parts of a metre, far less than any tolerance.
+constexpr double kBoundRoundOff = 1e-12;
+
 /// An upper bound of the axial touch over the segment p-q: its highest point along the axis plus the
 /// deepest that the tool's hull reaches below its insert-centre plane (Ri at the major radius and
 /// inside it, less beyond) over the segment's distances from the axis, which run from its closest
@@ -184,7 +188,8 @@ double edge_touch_bound(const Vec3& p, const Vec3& q, const AxialTouchShape& too
   const double dd = d.squaredNorm();
   const double w = dd > 0 ? std::clamp(-rp.dot(d) / dd, 0.0, 1.0) : 0.0;
   const double rho_min = (rp + w * d).norm(), rho_max = std::max(rp.norm(), rq.norm());
-  const double off = std::max(std::clamp(tool.ro, rho_min, rho_max) - tool.ro, 0.0);
+  // (kBoundRoundOff: near the rim the square root turns a round-off of rho into far more.)
+  const double off = std::max(std::clamp(tool.ro, rho_min, rho_max) - tool.ro - kBoundRoundOff, 0.0);
   if (off > tool.ri) return -std::numeric_limits<double>::infinity();
   return std::max(zp, zq) + std::sqrt(tool.ri * tool.ri - off * off);
 }
