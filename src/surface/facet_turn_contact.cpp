@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "surface/hull_support.h"
 #include "surface/line_minimum.h"
 
 namespace vcrf {
@@ -122,24 +123,15 @@ Vec3 to_local(const TurnTouchShape& f, const Vec3& p) {
   return {d.dot(f.e), d.dot(f.t), d.dot(f.a)};
 }
 
-/// Barycentric inside test of the point s of the plane of a, b, c.
+/// Inside test of the point s of the plane of a, b, c (degenerate facets never get here).
 bool inside(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& s) {
-  const Vec3 e0 = b - a, e1 = c - a, e2 = s - a;
-  const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = e2.dot(e0), d21 = e2.dot(e1);
-  const double det = d00 * d11 - d01 * d01;
-  const double v = (d11 * d20 - d01 * d21) / det, w = (d00 * d21 - d01 * d20) / det;
-  return v >= -kInsideSlack && w >= -kInsideSlack && v + w <= 1 + kInsideSlack;
+  return facet_coordinates(a, b, c, s).inside(kInsideSlack);
 }
 
-/// The tool's support point towards -n (n unit, towards the tool) after the turn whose cosine and
-/// sine (in the frame's rotation, sense folded in) are cb, sb; false where n is on the axis.
+/// The hull's support point towards -n after the turn whose cosine and sine (in the frame's rotation,
+/// sense folded in) are cb, sb (local coordinates); false where n is on the axis.
 bool support_point(const TurnTouchShape& f, const Vec3& n, double cb, double sb, Vec3& out) {
-  const Vec3 centre(-f.ro * cb, -f.ro * sb, 0), axis(-sb, cb, 0);
-  const Vec3 across = n - n.dot(axis) * axis;
-  const double length = across.norm();
-  if (!(length > kMinAcross)) return false;
-  out = centre - (f.ro / length) * across - f.ri * n;
-  return true;
+  return hull_support_point(Vec3(-f.ro * cb, -f.ro * sb, 0), Vec3(-sb, cb, 0), f.ro, f.ri, n, kMinAcross, out);
 }
 
 /// The turns, as u = tan(b / 2) in [0, u_max] ascending, at which the hull touches the plane n . x = plane
@@ -221,13 +213,12 @@ FacetTurnContact facet_turn_contact(const Vec3& a_world, const Vec3& b_world, co
   for (const double side : {1.0, -1.0}) {
     const Vec3 n = side * normal;
     const double plane = n.dot(a);
-    const double sense = f.sense;
     std::array<double, 4> roots;
     const int count = plane_touches(f, n, plane, u_max, roots);
     for (int k = 0; k < count && roots[k] < best_u; ++k) {
       const double u = roots[k];
       const double d = 1 + u * u;
-      const double cb = (1 - u * u) / d, sb = sense * 2 * u / d;
+      const double cb = (1 - u * u) / d, sb = f.sense * 2 * u / d;
       Vec3 s;
       if (!support_point(f, n, cb, sb, s)) return search;
       s -= (n.dot(s) - plane) * n;  // onto the plane (round-off of the root)

@@ -11,6 +11,7 @@
 #include "planner/local_search.h"
 #include "rays/vertical_ray.h"
 #include "surface/facet_turn_contact.h"
+#include "surface/hull_support.h"
 #include "surface/line_minimum.h"
 #include "surface/mesh_height_grid.h"
 #include "vcrf/error.h"
@@ -150,19 +151,12 @@ SupportContact facet_support_contact(const Vec3& a, const Vec3& b, const Vec3& c
   double along = n.dot(tool.axis);
   if (along < 0) n = -n, along = -along;
   if (!(along > kMinAxisCosine)) return {Kind::NoClosedForm, a};
-  const Vec3 across = -n + along * tool.axis;  // -n without its part along the axis
-  const double across_length = across.norm();
-  if (!(across_length > kMinAcross)) return {Kind::NoClosedForm, a};
-  const Vec3 support = tool.centre + tool.ro / across_length * across - tool.ri * n;
+  Vec3 support;
+  if (!hull_support_point(tool.centre, tool.axis, tool.ro, tool.ri, n, kMinAcross, support)) return {Kind::NoClosedForm, a};
   const Vec3 s = support + (n.dot(a - support) / along) * tool.axis;
-  // Barycentric coordinates of s in the facet.
-  const Vec3 e0 = b - a, e1 = c - a, e2 = s - a;
-  const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1), d20 = e2.dot(e0), d21 = e2.dot(e1);
-  const double det = d00 * d11 - d01 * d01;
-  if (!(det > 0)) return {Kind::NoClosedForm, a};
-  const double v = (d11 * d20 - d01 * d21) / det, w = (d00 * d21 - d01 * d20) / det;
-  const bool inside = v >= -kInsideSlack && w >= -kInsideSlack && v + w <= 1 + kInsideSlack;
-  return {inside ? Kind::Inside : Kind::Outside, s};
+  const FacetCoordinates at = facet_coordinates(a, b, c, s);
+  if (!(at.det > 0)) return {Kind::NoClosedForm, a};
+  return {at.inside(kInsideSlack) ? Kind::Inside : Kind::Outside, s};
 }
 
 /// The touch height of s (vertical_ray.h) under the axial tool, relative to its centre.
@@ -303,8 +297,11 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
   const Vec3& c = at.p;
   std::vector<int> near;
   tree_->grid.triangles_meeting(Box3{c - Vec3::Constant(radius_mm), c + Vec3::Constant(radius_mm)}, near);
+  double best_touch = shape.axial ? axial_touch(*shape.axial, best) : 0;  // with an axial touch
   const auto keep = [&](const Found& f) {
-    if (f.value < best_v) best_v = f.value, best = f.point;
+    if (!(f.value < best_v)) return;
+    best_v = f.value, best = f.point;
+    if (shape.axial) best_touch = axial_touch(*shape.axial, best);
   };
   // With an axial touch every inside first (closed forms), so that the edges whose touch cannot rise
   // above the best's are skipped; then every edge of those triangles once (from its lower vertex, as
@@ -325,8 +322,7 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   for (const auto& [lo, hi] : edges) {
-    if (shape.axial && edge_touch_bound(mesh_.vertices[lo], mesh_.vertices[hi], *shape.axial) <= axial_touch(*shape.axial, best))
-      continue;
+    if (shape.axial && edge_touch_bound(mesh_.vertices[lo], mesh_.vertices[hi], *shape.axial) <= best_touch) continue;
     keep(edge_lowest(mesh_.vertices[lo], mesh_.vertices[hi], cost, stop_mm));
   }
   if (!shape.axial) insides();
