@@ -13,6 +13,7 @@ add_library(vcrf_core
   surface/patch_surface.cpp
   surface/mesh_surface.cpp
   surface/facet_turn_contact.cpp
+  surface/axial_touch_bound.cpp
   surface/smoothed_mesh_surface.cpp
   surface/mesh_height_grid.cpp
   surface/tessellate.cpp

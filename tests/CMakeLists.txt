@@ -8,6 +8,7 @@ add_executable(vcrf_tests
   io/mesh_export_test.cpp
   surface/mesh_surface_test.cpp
   surface/facet_turn_contact_test.cpp
+  surface/axial_touch_bound_test.cpp
   surface/smoothed_mesh_surface_test.cpp
   surface/mesh_height_grid_test.cpp
   surface/tessellate_part_test.cpp

@@ -43,9 +43,12 @@ class MeshSurface final : public PartSurface {
   [[nodiscard]] SurfacePoint polish(const SurfacePoint& at, const PointCost& cost, double stop_mm,
                                     CostShape shape = {}) const override;
 
-  /// Every vertex, the minimum along every edge and inside every facet within radius_mm of `at`.
+  /// Every vertex, the minimum along every edge and inside every facet within radius_mm of `at`; with
+  /// an axial touch, only the facets and edges whose touch's bound (surface/axial_touch_bound.h) rises
+  /// above the best found and above resolve_below's.
   [[nodiscard]] SurfacePoint lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                         double stop_mm, CostShape shape = {}) const override;
+                                         double stop_mm, CostShape shape = {},
+                                         double resolve_below = std::numeric_limits<double>::infinity()) const override;
 
   [[nodiscard]] const TriangleMesh& mesh() const { return mesh_; }
   /// The triangle point(xy) lies on (the highest above (x, y)); -1 where there is none.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <optional>
 
 #include "vcrf/cutter.h"
@@ -138,9 +139,12 @@ class PartSurface {
 
   /// The lowest cost on the surface within radius_mm of `at`, looked for everywhere in that disk, not by
   /// descent: on a mesh every vertex, edge and facet there; on a smooth surface polish() of `at`.
+  /// Costs at or above `resolve_below` need not be told apart: where the lowest is below it, it is found
+  /// as without; elsewhere the point returned may be any no better than the truth and no worse than `at`.
   [[nodiscard]] virtual SurfacePoint lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                                 double stop_mm, CostShape shape = {}) const {
-    (void)radius_mm;
+                                                 double stop_mm, CostShape shape = {},
+                                                 double resolve_below = std::numeric_limits<double>::infinity()) const {
+    (void)radius_mm, (void)resolve_below;
     return polish(at, cost, stop_mm, shape);
   }
 

@@ -198,7 +198,7 @@ struct Planner::Impl {
   PoseInterference interference(const ExactSurface& s, const ToolPosition& pose, Workspace& work,
                                 PositionReport& report) const {
     const PoseInterference hit = pose_interference(s, cutter, pose, kCheckBandSpacings * s.surface.samples().spacing_mm,
-                                                   kCheckStopFraction * opt.drop_tolerance_mm, work.check);
+                                                   kCheckStopFraction * opt.drop_tolerance_mm, opt.drop_tolerance_mm, work.check);
     report.check_refined += hit.refined;
     report.evaluations += hit.evaluations;
     return hit;

@@ -24,7 +24,7 @@ constexpr double kAroundSpacings = 1.5;
 }  // namespace
 
 PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutter, const ToolPosition& pose,
-                                   double band_mm, double stop_mm, PoseCheckScratch& scratch) {
+                                   double band_mm, double stop_mm, double resolve_mm, PoseCheckScratch& scratch) {
   const ToolFrame frame(cutter, pose);
   const SampleSet& samples = exact.surface.samples();
   if (scratch.by_sample.size() != static_cast<size_t>(samples.size())) scratch.by_sample.assign(samples.size(), kInf);
@@ -72,7 +72,7 @@ PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutt
         exact.surface, search_in_parameters(exact.surface, sample.face, sample.param, cost, stop_mm, kSettleFraction * stop_mm),
         cost, stop_mm, kSettleFraction * stop_mm);
     const SurfacePoint from = r.value < c ? r.at : sample;
-    const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm, &shape);
+    const SurfacePoint at = exact.surface.lowest_near(from, cost, around, stop_mm, &shape, -resolve_mm);
     const double depth = std::max(frame.touch(cutter, at.p), frame.touch(cutter, from.p));
     if (depth > out.depth_mm) {
       out.depth_mm = depth;

@@ -43,10 +43,11 @@ struct PoseCheckScratch {
 
 /// The deepest point of `exact` inside the tool at `pose` along its axis, from the samples within reach
 /// and the refinement of every local maximum within band_mm of touching (see above) until its steps move
-/// less than stop_mm on the surface. Thread-safe with
-/// scratch of its own.
+/// less than stop_mm on the surface. Depths up to resolve_mm need not be told apart: where the deepest
+/// point is deeper, it is found as ever; elsewhere the depth returned is at most resolve_mm (a mesh's
+/// elements that cannot reach deeper are skipped). Thread-safe with scratch of its own.
 [[nodiscard]] PoseInterference pose_interference(const ExactSurface& exact, const Cutter& cutter,
                                                  const ToolPosition& pose, double band_mm, double stop_mm,
-                                                 PoseCheckScratch& scratch);
+                                                 double resolve_mm, PoseCheckScratch& scratch);
 
 }  // namespace vcrf

@@ -146,21 +146,11 @@ bool triangle_meets_box(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3&
 }
 }  // namespace
 
-void MeshHeightGrid::triangles_meeting(const Box3& box, std::vector<int>& out) const {
-  out.clear();
-  if (ids_.empty() || !(box.max.x() >= lo_.x() && box.max.y() >= lo_.y() && box.min.x() <= hi_.x() && box.min.y() <= hi_.y()))
-    return;
+void MeshHeightGrid::keep_meeting(const Box3& box, std::vector<int>& ids) const {
   const Vec3 centre = 0.5 * (box.min + box.max), half = 0.5 * (box.max - box.min);
   const double slack = 1e-12 * std::max(1.0, box.max.cwiseAbs().maxCoeff());
-  const int c0 = column(box.min.x()), c1 = column(box.max.x()), r0 = row(box.min.y()), r1 = row(box.max.y());
-  for (int i = c0; i <= c1; ++i)
-    for (int j = r0; j <= r1; ++j) {
-      const size_t bucket = static_cast<size_t>(i) * ny_ + j;
-      for (std::uint32_t e = first_[bucket]; e < first_[bucket + 1]; ++e) out.push_back(ids_[e]);
-    }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  std::erase_if(out, [&](int k) {
+  std::sort(ids.begin(), ids.end());
+  std::erase_if(ids, [&](int k) {
     const auto& t = mesh_.triangles[k];
     return !triangle_meets_box(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], centre, half, slack);
   });

@@ -5,6 +5,7 @@
 // queries are const and share nothing mutable, so any number of threads may ask at once.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -32,7 +33,36 @@ class MeshHeightGrid {
   /// The triangles that meet the axis-aligned box (separating-axis test in floating point, inclusive
   /// at the boundary to a relative 1e-12: a triangle that touches the box is in), ascending, into `out`.
   /// Looks only at the buckets under the box.
-  void triangles_meeting(const Box3& box, std::vector<int>& out) const;
+  void triangles_meeting(const Box3& box, std::vector<int>& out) const {
+    triangles_meeting_if(box, [](int) { return true; }, out);
+  }
+
+  /// As triangles_meeting, only those that `keep(triangle)` accepts. `keep` is asked first, once for
+  /// every triangle listed under the box, before they are sorted and tested against the box: where it
+  /// rejects most, it saves that work.
+  template <class Keep>
+  void triangles_meeting_if(const Box3& box, Keep&& keep, std::vector<int>& out) const {
+    out.clear();
+    if (ids_.empty() || !(box.max.x() >= lo_.x() && box.max.y() >= lo_.y() && box.min.x() <= hi_.x() &&
+                          box.min.y() <= hi_.y()))
+      return;
+    const int c0 = column(box.min.x()), c1 = column(box.max.x()), r0 = row(box.min.y()), r1 = row(box.max.y());
+    for (int i = c0; i <= c1; ++i)
+      for (int j = r0; j <= r1; ++j) {
+        const size_t bucket = static_cast<size_t>(i) * ny_ + j;
+        for (std::uint32_t e = first_[bucket]; e < first_[bucket + 1]; ++e) {
+          // A triangle in several of these buckets is taken from the first of them only: the one
+          // holding its box's lowest corner, or the box's edge where that corner is outside it.
+          const int id = ids_[e];
+          const auto& t = mesh_.triangles[static_cast<size_t>(id)];
+          const Vec3 &a = mesh_.vertices[t[0]], &b = mesh_.vertices[t[1]], &c = mesh_.vertices[t[2]];
+          if (std::max(column(std::min({a.x(), b.x(), c.x()})), c0) != i || std::max(row(std::min({a.y(), b.y(), c.y()})), r0) != j)
+            continue;
+          if (keep(id)) out.push_back(id);
+        }
+      }
+    keep_meeting(box, out);
+  }
 
   /// Bytes the grid holds (its buckets), beyond the mesh.
   [[nodiscard]] std::size_t memory_bytes() const;
@@ -41,6 +71,8 @@ class MeshHeightGrid {
   [[nodiscard]] double entries_per_triangle() const;
 
  private:
+  /// Sorts `ids` (no repeats), drops the triangles that do not meet the box.
+  void keep_meeting(const Box3& box, std::vector<int>& ids) const;
   [[nodiscard]] int column(double x) const;
   [[nodiscard]] int row(double y) const;
 

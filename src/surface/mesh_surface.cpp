@@ -10,6 +10,7 @@
 
 #include "planner/local_search.h"
 #include "rays/vertical_ray.h"
+#include "surface/axial_touch_bound.h"
 #include "surface/facet_turn_contact.h"
 #include "surface/hull_support.h"
 #include "surface/line_minimum.h"
@@ -19,6 +20,8 @@
 
 namespace vcrf {
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Meshes whose typical edge is at least this many sample spacings get their vertices as samples too.
 constexpr double kVertexSamplesFromEdge = 0.5;
@@ -166,28 +169,6 @@ double axial_touch(const AxialTouchShape& tool, const Vec3& s) {
   return touch_height(Cutter{tool.kind, tool.ro, tool.ri}, (d - along * tool.axis).norm(), along);
 }
 
-/// The bound's distance from the axis is taken this much (mm) nearer the major radius: far more than the
-/// round-off of a distance of parts of a metre, far less than any tolerance.
-constexpr double kBoundRoundOff = 1e-12;
-
-/// An upper bound of the axial touch over the segment p-q: its highest point along the axis plus the
-/// deepest that the tool's hull reaches below its insert-centre plane (Ri at the major radius and
-/// inside it, less beyond) over the segment's distances from the axis, which run from its closest
-/// approach to the farther end. -infinity where the whole segment is beyond the tool's reach.
-double edge_touch_bound(const Vec3& p, const Vec3& q, const AxialTouchShape& tool) {
-  const Vec3 dp = p - tool.centre, dq = q - tool.centre;
-  const double zp = dp.dot(tool.axis), zq = dq.dot(tool.axis);
-  const Vec3 rp = dp - zp * tool.axis, rq = dq - zq * tool.axis;  // across the axis
-  const Vec3 d = rq - rp;
-  const double dd = d.squaredNorm();
-  const double w = dd > 0 ? std::clamp(-rp.dot(d) / dd, 0.0, 1.0) : 0.0;
-  const double rho_min = (rp + w * d).norm(), rho_max = std::max(rp.norm(), rq.norm());
-  // (kBoundRoundOff: near the rim the square root turns a round-off of rho into far more.)
-  const double off = std::max(std::clamp(tool.ro, rho_min, rho_max) - tool.ro - kBoundRoundOff, 0.0);
-  if (off > tool.ri) return -std::numeric_limits<double>::infinity();
-  return std::max(zp, zq) + std::sqrt(tool.ri * tool.ri - off * off);
-}
-
 /// The lowest cost inside the facet a, b, c: with a `shape` the closed form where it applies, else
 /// searched in barycentric coordinates (s, t) with s, t >= 0, s + t <= 1, to `stop_mm`. Where the
 /// closed form says no point inside is lower than the edges, the facet's lowest cost is on its edges,
@@ -291,13 +272,31 @@ SurfacePoint MeshSurface::polish(const SurfacePoint& at, const PointCost& cost, 
 }
 
 SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& cost, double radius_mm,
-                                      double stop_mm, CostShape shape) const {
+                                      double stop_mm, CostShape shape, double resolve_below) const {
   Vec3 best = at.p;
   double best_v = cost(best);
   const Vec3& c = at.p;
   std::vector<int> near;
-  tree_->grid.triangles_meeting(Box3{c - Vec3::Constant(radius_mm), c + Vec3::Constant(radius_mm)}, near);
+  const Box3 box{c - Vec3::Constant(radius_mm), c + Vec3::Constant(radius_mm)};
   double best_touch = shape.axial ? axial_touch(*shape.axial, best) : 0;  // with an axial touch
+  // With an axial touch the cost is the negated touch plus a constant: the touch at or below which
+  // nothing needs telling apart (resolve_below's).
+  const double constant = best_v + best_touch;
+  const double touch_floor = shape.axial && resolve_below < kInf && std::isfinite(constant) ? constant - resolve_below : -kInf;
+  if (shape.axial) {
+    // Only the facets whose touch can rise above the start's and the floor: a neighbourhood of a fine
+    // mesh holds thousands, of which a few near the contact can.
+    const double above = std::max(best_touch, touch_floor);
+    tree_->grid.triangles_meeting_if(
+        box,
+        [&](int id) {
+          const auto& t = mesh_.triangles[static_cast<size_t>(id)];
+          return facet_touch_bound(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], *shape.axial) > above;
+        },
+        near);
+  } else {
+    tree_->grid.triangles_meeting(box, near);
+  }
   const auto keep = [&](const Found& f) {
     if (!(f.value < best_v)) return;
     best_v = f.value, best = f.point;
@@ -322,7 +321,7 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   for (const auto& [lo, hi] : edges) {
-    if (shape.axial && edge_touch_bound(mesh_.vertices[lo], mesh_.vertices[hi], *shape.axial) <= best_touch) continue;
+    if (shape.axial && edge_touch_bound(mesh_.vertices[lo], mesh_.vertices[hi], *shape.axial) <= std::max(best_touch, touch_floor)) continue;
     keep(edge_lowest(mesh_.vertices[lo], mesh_.vertices[hi], cost, stop_mm));
   }
   if (!shape.axial) insides();

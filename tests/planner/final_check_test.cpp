@@ -13,9 +13,11 @@
 #include "sampling/sample_neighbours.h"
 #include "sampling/shadow_index.h"
 #include "support/analytic_faces.h"
+#include "vcrf/mesh_surface.h"
 #include "vcrf/patch_surface.h"
 #include "vcrf/planner.h"
 #include "vcrf/planner_surface.h"
+#include "vcrf/tessellate.h"
 #include "vcrf/verifier.h"
 
 namespace vcrf {
@@ -23,6 +25,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 const Cutter kTorus{CutterKind::Torus, 6.7, 6.0};
+constexpr double kEveryDepth = -std::numeric_limits<double>::infinity();  // resolve_mm: every depth told apart
 
 VerifyOptions positions_only() {
   VerifyOptions o;
@@ -41,17 +44,52 @@ TEST(PoseInterference, MeasuresASunkPoseToTheDepthItWasSunk) {
     const ToolPosition planned = planner.plan_position(xy).position;
     ASSERT_TRUE(planned.p1);
     const double stop = 1e-7;
-    const PoseInterference at = pose_interference(exact, kTorus, planned, 1.0, stop, scratch);
+    const PoseInterference at = pose_interference(exact, kTorus, planned, 1.0, stop, kEveryDepth, scratch);
     EXPECT_LE(at.depth_mm, 1e-6) << "the planned pose at " << xy.transpose();
     EXPECT_GE(at.depth_mm, -1e-6) << "the planned pose touches";
     for (double sunk : {1e-3, 0.02, 0.3}) {
       ToolPosition pose = planned;
       pose.tip -= sunk * pose.axis;
       // Moving the tool along its axis moves every axial clearance by the same amount.
-      const PoseInterference in = pose_interference(exact, kTorus, pose, 1.0, stop, scratch);
+      const PoseInterference in = pose_interference(exact, kTorus, pose, 1.0, stop, kEveryDepth, scratch);
       EXPECT_NEAR(in.depth_mm, at.depth_mm + sunk, 1e-7) << "sunk by " << sunk << " at " << xy.transpose();
     }
   }
+}
+
+// Depths up to resolve_mm need not be told apart: on a fine mesh (0.25 mm facets under 1 mm samples) a
+// planned pose sunk deeper than that is measured as exactly as with every depth resolved, one sunk less
+// is reported no deeper than resolve_mm, and the check spends less on it (the facets that cannot reach
+// that deep are skipped).
+TEST(PoseInterference, ResolvesOnlyDepthsBeyondWhatItIsAsked) {
+  const MeshSurface surface(tessellate(paper_surface("convex"), 600, 600), 1.0);
+  const ShadowIndex index(surface.samples());
+  const SampleNeighbours neighbours(surface.samples());
+  const ExactSurface exact{surface, index, neighbours};
+  const Planner planner(surface, kTorus);
+  PoseCheckScratch scratch;
+  constexpr double kResolve = 1e-4, kStop = 1e-5;
+  int cheaper = 0, poses = 0;
+  for (const Vec2& xy : {Vec2(40, 60), Vec2(75, 20), Vec2(100, 110), Vec2(120, 40)}) {
+    const ToolPosition planned = planner.plan_position(xy).position;
+    ASSERT_TRUE(planned.p1);
+    for (double sunk : {0.0, 5e-5, 3e-4, 0.01}) {
+      ToolPosition pose = planned;
+      pose.tip -= sunk * pose.axis;
+      const PoseInterference every = pose_interference(exact, kTorus, pose, 1.0, kStop, kEveryDepth, scratch);
+      const PoseInterference resolved = pose_interference(exact, kTorus, pose, 1.0, kStop, kResolve, scratch);
+      if (every.depth_mm > kResolve) {
+        EXPECT_NEAR(resolved.depth_mm, every.depth_mm, 1e-12) << "sunk by " << sunk << " at " << xy.transpose();
+      } else {
+        EXPECT_LE(resolved.depth_mm, kResolve) << "sunk by " << sunk << " at " << xy.transpose();
+        EXPECT_LE(resolved.depth_mm, every.depth_mm + 1e-12);
+        ++poses;
+        if (resolved.evaluations < every.evaluations) ++cheaper;
+      }
+    }
+  }
+  EXPECT_GE(poses, 8);
+  EXPECT_EQ(cheaper, poses);
 }
 
 TEST(PoseInterference, FindsTheSecondContactCutWhenTurnedPastIt) {
@@ -76,7 +114,7 @@ TEST(PoseInterference, FindsTheSecondContactCutWhenTurnedPastIt) {
   const VerifyReport oracle = verify_toolpath(path, paper_surface("concave"), kTorus, positions_only());
   ASSERT_GT(oracle.worst_gouge_mm, 1e-3);
   const PoseInterference hit =
-      pose_interference(ExactSurface{surface, index, neighbours}, kTorus, over, 1.0, 1e-7, scratch);
+      pose_interference(ExactSurface{surface, index, neighbours}, kTorus, over, 1.0, 1e-7, kEveryDepth, scratch);
   EXPECT_GT(hit.depth_mm, 1e-3);
   EXPECT_LT((hit.point.p - oracle.worst_gouge_point).norm(), 2.0) << "the check finds the verifier's gouge";
 }
