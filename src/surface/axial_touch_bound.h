@@ -4,6 +4,8 @@
 // "Bounding a facet's touch".
 #pragma once
 
+#include <limits>
+
 #include "vcrf/geometry.h"
 #include "vcrf/part_surface.h"
 
@@ -20,7 +22,10 @@ namespace vcrf {
 /// nowhere inside does it rise more than K/2 times the facet's spread, at most its longest edge squared
 /// over 3, above its corners'); where it slopes, each corner's tangent plane, highest at another corner;
 /// far from the contacts, the highest corner along the axis plus the hull's deepest reach over the
-/// facet's distances from the axis. -infinity where the whole facet is beyond the tool's reach.
-[[nodiscard]] double facet_touch_bound(const Vec3& a, const Vec3& b, const Vec3& c, const AxialTouchShape& tool);
+/// facet's distances from the axis. -infinity where the whole facet is beyond the tool's reach. Once one
+/// of them is at or below `enough`, that one is returned (the caller only asks whether the facet can
+/// rise above it), without working out the others.
+[[nodiscard]] double facet_touch_bound(const Vec3& a, const Vec3& b, const Vec3& c, const AxialTouchShape& tool,
+                                       double enough = -std::numeric_limits<double>::infinity());
 
 }  // namespace vcrf

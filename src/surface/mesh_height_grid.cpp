@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "vcrf/error.h"
 
 namespace vcrf {
 namespace {
@@ -64,6 +67,9 @@ MeshHeightGrid::MeshHeightGrid(const TriangleMesh& mesh) : mesh_(mesh) {
     first_.assign(2, 0);
     return;
   }
+  if (mesh.triangles.size() > kTriangleBits)
+    throw InputError("the mesh has " + std::to_string(mesh.triangles.size()) + " triangles, more than the " +
+                     std::to_string(kTriangleBits) + " its index can hold");
   lo_ = box.min.head<2>();
   hi_ = box.max.head<2>();
   const Vec2 size = hi_ - lo_;
@@ -110,7 +116,9 @@ MeshHeightGrid::MeshHeightGrid(const TriangleMesh& mesh) : mesh_(mesh) {
     int c0, c1, r0, r1;
     span(mesh.triangles[k], c0, c1, r0, r1);
     for (int i = c0; i <= c1; ++i)
-      for (int j = r0; j <= r1; ++j) ids_[next[static_cast<size_t>(i) * ny_ + j]++] = static_cast<int>(k);
+      for (int j = r0; j <= r1; ++j)
+        ids_[next[static_cast<size_t>(i) * ny_ + j]++] =
+            static_cast<std::uint32_t>(k) | (i == c0 ? kFirstColumn : 0) | (j == r0 ? kFirstRow : 0);
   }
 }
 
@@ -157,7 +165,7 @@ void MeshHeightGrid::keep_meeting(const Box3& box, std::vector<int>& ids) const 
 }
 
 std::size_t MeshHeightGrid::memory_bytes() const {
-  return first_.capacity() * sizeof(std::uint32_t) + ids_.capacity() * sizeof(int);
+  return first_.capacity() * sizeof(std::uint32_t) + ids_.capacity() * sizeof(std::uint32_t);
 }
 
 double MeshHeightGrid::entries_per_triangle() const {
@@ -171,7 +179,7 @@ std::optional<MeshHeightGrid::Hit> MeshHeightGrid::top(double x, double y) const
   double best = -std::numeric_limits<double>::infinity();
   int best_triangle = -1;
   for (std::uint32_t e = first_[bucket]; e < first_[bucket + 1]; ++e) {
-    const auto& t = mesh_.triangles[ids_[e]];
+    const auto& t = mesh_.triangles[ids_[e] & kTriangleBits];
     const Vec3 &a = mesh_.vertices[t[0]], &b = mesh_.vertices[t[1]], &c = mesh_.vertices[t[2]];
     // Outside the triangle's box (exact comparisons): it cannot hold (x, y).
     if (x < std::min({a.x(), b.x(), c.x()}) || x > std::max({a.x(), b.x(), c.x()}) ||
@@ -190,7 +198,7 @@ std::optional<MeshHeightGrid::Hit> MeshHeightGrid::top(double x, double y) const
         continue;
       z = height_in(a, b, c, x, y);
     }
-    if (z > best) best = z, best_triangle = ids_[e];
+    if (z > best) best = z, best_triangle = static_cast<int>(ids_[e] & kTriangleBits);
   }
   if (best_triangle < 0) return std::nullopt;
   return Hit{Vec3(x, y, best), best_triangle};

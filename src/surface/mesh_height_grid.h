@@ -5,7 +5,6 @@
 // queries are const and share nothing mutable, so any number of threads may ask at once.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -51,13 +50,11 @@ class MeshHeightGrid {
       for (int j = r0; j <= r1; ++j) {
         const size_t bucket = static_cast<size_t>(i) * ny_ + j;
         for (std::uint32_t e = first_[bucket]; e < first_[bucket + 1]; ++e) {
-          // A triangle in several of these buckets is taken from the first of them only: the one
-          // holding its box's lowest corner, or the box's edge where that corner is outside it.
-          const int id = ids_[e];
-          const auto& t = mesh_.triangles[static_cast<size_t>(id)];
-          const Vec3 &a = mesh_.vertices[t[0]], &b = mesh_.vertices[t[1]], &c = mesh_.vertices[t[2]];
-          if (std::max(column(std::min({a.x(), b.x(), c.x()})), c0) != i || std::max(row(std::min({a.y(), b.y(), c.y()})), r0) != j)
-            continue;
+          // A triangle in several of these buckets is taken from the first of them only: the first
+          // of its own columns and rows that the box covers (its own first, or the box's).
+          const std::uint32_t entry = ids_[e];
+          if ((i != c0 && !(entry & kFirstColumn)) || (j != r0 && !(entry & kFirstRow))) continue;
+          const int id = static_cast<int>(entry & kTriangleBits);
           if (keep(id)) out.push_back(id);
         }
       }
@@ -82,7 +79,10 @@ class MeshHeightGrid {
   Vec2 inv_cell_{0, 0};  // buckets per mm, per direction
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> first_;  // bucket b's triangles are ids_[first_[b] .. first_[b + 1])
-  std::vector<int> ids_;
+  // An entry: the triangle's index, and whether the bucket is in the first column, the first row of
+  // the buckets its box covers.
+  static constexpr std::uint32_t kFirstColumn = 1u << 31, kFirstRow = 1u << 30, kTriangleBits = kFirstRow - 1;
+  std::vector<std::uint32_t> ids_;
 };
 
 }  // namespace vcrf

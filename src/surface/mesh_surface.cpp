@@ -291,7 +291,7 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
         box,
         [&](int id) {
           const auto& t = mesh_.triangles[static_cast<size_t>(id)];
-          return facet_touch_bound(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], *shape.axial) > above;
+          return facet_touch_bound(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], *shape.axial, above) > above;
         },
         near);
   } else {

@@ -92,6 +92,12 @@ TEST(AxialTouchBound, NoPointOfAFacetTouchesAboveItsBound) {
     const double bound = facet_touch_bound(k.v[0], k.v[1], k.v[2], frame.shape(k.cutter));
     if (!std::isfinite(scanned)) continue;
     EXPECT_GE(bound, scanned - 1e-12) << "trial " << trial;
+    // Asked only whether it can rise above a level, it answers as the full bound does.
+    for (const double enough : {scanned - 1e-3, scanned + 1e-5, scanned + 1e-2}) {
+      const double early = facet_touch_bound(k.v[0], k.v[1], k.v[2], frame.shape(k.cutter), enough);
+      EXPECT_GE(early, scanned - 1e-12) << "trial " << trial;
+      EXPECT_EQ(early > enough, bound > enough) << "trial " << trial;
+    }
     const double corners = std::max({touch(k.v[0]), touch(k.v[1]), touch(k.v[2])});
     if (scanned > corners + 1e-6) ++rising;
     // Near the contact on a small facet (its corners well inside the rim), the bound is within a few
