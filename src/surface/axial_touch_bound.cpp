@@ -156,4 +156,13 @@ double facet_touch_bound(const Vec3& a, const Vec3& b, const Vec3& c, const Axia
   return std::isnan(reach) ? -kInf : std::min(bound, std::max({f[0].z, f[1].z, f[2].z}) + reach);
 }
 
+double cylinder_touch_bound(const Vec3& centre, const Vec3& normal, double half_height, double radius,
+                            const AxialTouchShape& tool) {
+  const Corner f = corner(tool, centre);
+  Vec3 g;
+  if (!hull_gradient(tool, f, g)) return kInf;
+  const double along = g.dot(normal);
+  return f.hull + std::abs(along) * half_height + (g - along * normal).norm() * radius + kSlack;
+}
+
 }  // namespace vcrf

@@ -28,4 +28,13 @@ namespace vcrf {
 [[nodiscard]] double facet_touch_bound(const Vec3& a, const Vec3& b, const Vec3& c, const AxialTouchShape& tool,
                                        double enough = -std::numeric_limits<double>::infinity());
 
+/// An upper bound of the axial touch over a cylinder: every point within `radius` of `centre` across the
+/// unit `normal` and within `half_height` of it along. The hull's tangent plane at the centre (its touch
+/// is concave) is above the touch everywhere, and its highest over the cylinder is
+/// t(centre) + |g . normal| half_height + |g across normal| radius, g the gradient. Near a contact g is
+/// close to the part's normal, so a cylinder flat along the part is bounded tightly. +infinity where the
+/// centre is beyond the shadow or by its rim (no tangent plane there).
+[[nodiscard]] double cylinder_touch_bound(const Vec3& centre, const Vec3& normal, double half_height, double radius,
+                                          const AxialTouchShape& tool);
+
 }  // namespace vcrf

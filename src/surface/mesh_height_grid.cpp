@@ -90,9 +90,10 @@ MeshHeightGrid::MeshHeightGrid(const TriangleMesh& mesh) : mesh_(mesh) {
     c0 = column(std::min({a.x(), b.x(), c.x()})), c1 = column(std::max({a.x(), b.x(), c.x()}));
     r0 = row(std::min({a.y(), b.y(), c.y()})), r1 = row(std::max({a.y(), b.y(), c.y()}));
   };
+  double entries = 0;
   for (;;) {
     inv_cell_ = Vec2(size.x() > 0 ? nx_ / size.x() : 0, size.y() > 0 ? ny_ / size.y() : 0);
-    double entries = 0;
+    entries = 0;
     for (const auto& t : mesh.triangles) {
       int c0, c1, r0, r1;
       span(t, c0, c1, r0, r1);
@@ -101,6 +102,8 @@ MeshHeightGrid::MeshHeightGrid(const TriangleMesh& mesh) : mesh_(mesh) {
     if (entries <= kMaxEntriesPerTriangle * triangles || (nx_ == 1 && ny_ == 1)) break;
     nx_ = std::max(1, nx_ / 2), ny_ = std::max(1, ny_ / 2);
   }
+  if (entries > double(std::numeric_limits<std::uint32_t>::max()))
+    throw InputError("the mesh has " + std::to_string(mesh.triangles.size()) + " triangles, too many for its index");
   // Counting sort into buckets; triangles enter in index order, so each bucket's list ascends.
   first_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
   for (const auto& t : mesh.triangles) {
@@ -120,6 +123,46 @@ MeshHeightGrid::MeshHeightGrid(const TriangleMesh& mesh) : mesh_(mesh) {
         ids_[next[static_cast<size_t>(i) * ny_ + j]++] =
             static_cast<std::uint32_t>(k) | (i == c0 ? kFirstColumn : 0) | (j == r0 ? kFirstRow : 0);
   }
+  // Each block's cylinder: about the mean of its triangles' corners, across their mean normal (area
+  // weighted, +z up: any unit vector would do), holding every corner (so every triangle) listed in its
+  // buckets, a little wider than computed for round-off.
+  const int block_columns = (nx_ + kBlockBuckets - 1) / kBlockBuckets;
+  block_rows_ = (ny_ + kBlockBuckets - 1) / kBlockBuckets;
+  blocks_.assign(static_cast<size_t>(block_columns) * block_rows_, Block{});
+  for (int bi = 0; bi < block_columns; ++bi)
+    for (int bj = 0; bj < block_rows_; ++bj) {
+      const auto corners = [&](auto&& visit) {
+        for (int i = bi * kBlockBuckets; i < std::min(nx_, (bi + 1) * kBlockBuckets); ++i)
+          for (int j = bj * kBlockBuckets; j < std::min(ny_, (bj + 1) * kBlockBuckets); ++j) {
+            const size_t bucket = static_cast<size_t>(i) * ny_ + j;
+            for (std::uint32_t e = first_[bucket]; e < first_[bucket + 1]; ++e) {
+              const auto& t = mesh.triangles[ids_[e] & kTriangleBits];
+              visit(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+            }
+          }
+      };
+      Vec3 sum = Vec3::Zero(), normal = Vec3::Zero();
+      double count = 0;
+      corners([&](const Vec3& a, const Vec3& b, const Vec3& c) {
+        sum += a + b + c, count += 3;
+        const Vec3 n = (b - a).cross(c - a);
+        normal += n.z() < 0 ? Vec3(-n) : n;
+      });
+      if (count == 0) continue;
+      Block& block = blocks_[static_cast<size_t>(bi) * block_rows_ + bj];
+      block.centre = sum / count;
+      block.normal = normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3::UnitZ();
+      double along = 0, across = 0;
+      corners([&](const Vec3& a, const Vec3& b, const Vec3& c) {
+        for (const Vec3* v : {&a, &b, &c}) {
+          const Vec3 d = *v - block.centre;
+          const double h = d.dot(block.normal);
+          along = std::max(along, std::abs(h)), across = std::max(across, (d - h * block.normal).norm());
+        }
+      });
+      const double pad = 1e-12 * (1 + block.centre.cwiseAbs().maxCoeff());
+      block.thickness = along * (1 + 1e-12) + pad, block.radius = across * (1 + 1e-12) + pad;
+    }
 }
 
 // Both are monotone in their argument, so a triangle whose box holds x has x's column in its span.
@@ -165,7 +208,8 @@ void MeshHeightGrid::keep_meeting(const Box3& box, std::vector<int>& ids) const 
 }
 
 std::size_t MeshHeightGrid::memory_bytes() const {
-  return first_.capacity() * sizeof(std::uint32_t) + ids_.capacity() * sizeof(std::uint32_t);
+  return first_.capacity() * sizeof(std::uint32_t) + ids_.capacity() * sizeof(std::uint32_t) +
+         blocks_.capacity() * sizeof(Block);
 }
 
 double MeshHeightGrid::entries_per_triangle() const {

@@ -285,13 +285,17 @@ SurfacePoint MeshSurface::lowest_near(const SurfacePoint& at, const PointCost& c
   const double touch_floor = shape.axial && resolve_below < kInf && std::isfinite(constant) ? constant - resolve_below : -kInf;
   if (shape.axial) {
     // Only the facets whose touch can rise above the start's and the floor: a neighbourhood of a fine
-    // mesh holds thousands, of which a few near the contact can.
+    // mesh holds thousands, of which a few near the contact can; whole blocks of the grid that cannot
+    // are passed over.
     const double above = std::max(best_touch, touch_floor);
     tree_->grid.triangles_meeting_if(
         box,
+        [&](const MeshHeightGrid::Block& b) {
+          return cylinder_touch_bound(b.centre, b.normal, b.thickness, b.radius, *shape.axial) <= above;
+        },
         [&](int id) {
           const auto& t = mesh_.triangles[static_cast<size_t>(id)];
-          return facet_touch_bound(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], *shape.axial, above) > above;
+          return !(facet_touch_bound(mesh_.vertices[t[0]], mesh_.vertices[t[1]], mesh_.vertices[t[2]], *shape.axial, above) <= above);
         },
         near);
   } else {

@@ -66,8 +66,8 @@ Case random_case(std::mt19937& rng, int trial) {
   const double tilt = 0.6 * u(rng), turn = 6.3 * u(rng);
   k.pose.axis = Vec3(std::sin(tilt) * std::cos(turn), std::sin(tilt) * std::sin(turn), std::cos(tilt));
   k.pose.tip = Vec3(u(rng), u(rng), u(rng));
-  const double sizes[] = {0.02, 0.05, 0.3, 2.0};
-  k.size = sizes[(trial / 2) % 4];
+  const double sizes[] = {0.02, 0.05, 0.3, 2.0, 25.0};  // the last larger than the tool: the far bound's
+  k.size = sizes[(trial / 2) % 5];
   const ToolFrame frame(k.cutter, k.pose);
   const double reach = k.cutter.ro + k.cutter.ri;
   const double rho0 = reach * 1.02 * std::sqrt(u(rng)), phi0 = 6.3 * u(rng);
@@ -128,6 +128,33 @@ TEST(AxialTouchBound, NoPointOfAnEdgeTouchesAboveItsBound) {
   EXPECT_GT(rising, 500);
 }
 
+TEST(AxialTouchBound, NoPointOfACylinderTouchesAboveItsBound) {
+  // Cylinders about points on or near the tool's lower sheet, flat or thick, along random normals near
+  // the axis (as a block of a part's facets lies): random points inside and on the rims.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(0, 1);
+  int tight = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const Case k = random_case(rng, trial);
+    const ToolFrame frame(k.cutter, k.pose);
+    const AxialTouchShape shape = frame.shape(k.cutter);
+    const Vec3 centre = k.v[0];
+    const Vec3 normal = (frame.axis + 0.5 * Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5)).normalized();
+    const double radius = std::min(k.size, 3.0), half = (trial % 3) * 0.02 * radius;
+    const double bound = cylinder_touch_bound(centre, normal, half, radius, shape);
+    const Vec3 e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+    double highest = -INFINITY;
+    for (int i = 0; i < 4000; ++i) {
+      const double r = radius * (i % 4 == 0 ? 1.0 : std::sqrt(u(rng))), phi = 6.3 * u(rng), h = half * (2 * u(rng) - 1);
+      highest = std::max(highest, frame.touch(k.cutter, centre + r * (std::cos(phi) * e1 + std::sin(phi) * e2) + h * normal));
+    }
+    if (!std::isfinite(highest)) continue;
+    EXPECT_GE(bound, highest - 1e-12) << "trial " << trial;
+    if (bound - highest < 0.05 * radius) ++tight;
+  }
+  EXPECT_GT(tight, 50);
+}
+
 TEST(AxialTouchBound, PruningAFineMeshsFacetsLosesNoTouch) {
   // 0.1 mm facets of a gently curved part under tilted tools that nearly conform to it: thousands of
   // facets near each point, of which the bound keeps only those near the contact.
@@ -147,8 +174,18 @@ TEST(AxialTouchBound, PruningAFineMeshsFacetsLosesNoTouch) {
     const Vec2 xy = pose.tip.head<2>() + 3 * Vec2(u(rng), u(rng)).cwiseAbs().cwiseMin(0.8);
     const SurfacePoint from{surface.point(xy), xy, false, 0};
     const SurfacePoint pruned = surface.lowest_near(from, cost, 1.5, 1e-9, &shape);
-    const SurfacePoint every = surface.lowest_near(from, cost, 1.5, 1e-9);
+    const SurfacePoint every = surface.lowest_near(from, cost, 1.5, 1e-9);  // no bounds: every facet searched
     EXPECT_LE(cost(pruned.p), cost(every.p) + 1e-9) << "trial " << trial;
+    // Resolving only costs below a level: exact where the lowest is below it, never better than the
+    // truth nor worse than the start where it is not.
+    for (const double level : {cost(every.p) + 1e-3, cost(every.p) - 1e-3}) {
+      const SurfacePoint resolved = surface.lowest_near(from, cost, 1.5, 1e-9, &shape, level);
+      if (cost(every.p) < level) {
+        EXPECT_LE(cost(resolved.p), cost(every.p) + 1e-9) << "trial " << trial;
+      }
+      EXPECT_GE(cost(resolved.p), cost(every.p) - 1e-9) << "trial " << trial;
+      EXPECT_LE(cost(resolved.p), cost(from.p)) << "trial " << trial;
+    }
   }
 }
 
