@@ -1,8 +1,9 @@
 // The upper envelope of a triangle mesh seen from +z, answered exactly and fast: a uniform XY grid of
 // buckets, each listing the triangles whose XY bounding box overlaps it. The triangles under (x, y) are
 // all in the one bucket that holds (x, y); each is tested with exact orientation predicates (CGAL's
-// filtered Epick predicates), and the highest point of those that contain (x, y) wins. Built once; the
-// queries are const and share nothing mutable, so any number of threads may ask at once.
+// filtered Epick predicates), and the highest point of those that contain (x, y) wins. Blocks of 8 x 8
+// buckets keep a cylinder holding their triangles, so that a box query can pass over whole blocks.
+// Built once; the queries are const and share nothing mutable, so any number of threads may ask at once.
 #pragma once
 
 #include <algorithm>

@@ -8,6 +8,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -197,6 +198,37 @@ TEST(MeshHeightGrid, TheTrianglesMeetingABoxAreThoseCgalFindsExactly) {
       non_empty += !want.empty();
     }
     EXPECT_GT(non_empty, 50);
+  }
+}
+
+// A block passed over takes its triangles with it, so each block's cylinder must hold every triangle
+// listed in its buckets: a point of a triangle keeps its block when blocks are passed over unless their
+// cylinder holds the point, and the triangle is then found (fails with the cylinders made narrower).
+TEST(MeshHeightGrid, EveryTriangleOfABlockLiesInItsCylinder) {
+  const TriangleMesh paper = tessellate(paper_surface("saddle"), 60, 60);
+  const TriangleMesh walls = test::grid_mesh([](double x, double y) { return std::floor(x / 7) * 3 + 0.1 * y; }, 0, 50, 0, 40, 40);
+  for (const TriangleMesh* m : {&paper, &walls}) {
+    const MeshHeightGrid grid(*m);
+    std::mt19937 rng(17);
+    std::uniform_int_distribution<size_t> pick(0, m->triangles.size() - 1);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<int> got;
+    for (int trial = 0; trial < 2000; ++trial) {
+      const size_t k = pick(rng);
+      const auto& t = m->triangles[k];
+      double s = u(rng), w = u(rng);
+      if (s + w > 1) s = 1 - s, w = 1 - w;
+      const Vec3 p = m->vertices[t[0]] + s * (m->vertices[t[1]] - m->vertices[t[0]]) + w * (m->vertices[t[2]] - m->vertices[t[0]]);
+      const auto holds_p = [&](const MeshHeightGrid::Block& b) {
+        const Vec3 d = p - b.centre;
+        const double h = d.dot(b.normal);
+        return std::abs(h) <= b.thickness && (d - h * b.normal).norm() <= b.radius;
+      };
+      grid.triangles_meeting_if(Box3{p - Vec3::Constant(1e-9), p + Vec3::Constant(1e-9)},
+                                [&](const MeshHeightGrid::Block& b) { return !holds_p(b); }, [](int) { return true; }, got);
+      ASSERT_TRUE(std::find(got.begin(), got.end(), static_cast<int>(k)) != got.end())
+          << "triangle " << k << " at " << p.transpose();
+    }
   }
 }
 
